@@ -1,0 +1,24 @@
+# thom_core: the mathematics. No MPI, no HDF5, no I/O.
+add_library(thom_core STATIC
+  arith/decimal.cpp
+  arith/root_trig.cpp
+  arith/trig.cpp
+  trig/harmonics.cpp
+  trig/trig_bundle.cpp
+  trig/trig_poly.cpp
+  model/kinematic_map.cpp
+  newton/interval_newton.cpp
+  systems/ball_system.cpp
+  systems/cusp_system.cpp
+  systems/map_readings.cpp
+  systems/pair_system.cpp
+  search/ball_domain.cpp
+  search/case_analysis.cpp
+  search/cusp_search.cpp
+  search/internal_motion.cpp
+  search/joint_domain.cpp
+  search/node_search.cpp
+  search/resolve.cpp
+)
+target_include_directories(thom_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(thom_core PUBLIC Eigen3::Eigen Boost::headers)

@@ -1,0 +1,88 @@
+// The interval type of thom and the few helpers the solver needs on it.
+// All operations assume the rounding mode is upward (see rounding.hpp).
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include <boost/numeric/interval.hpp>
+
+#include "arith/rounding.hpp"
+
+namespace thom {
+
+namespace ivl = boost::numeric::interval_lib;
+
+using Interval = boost::numeric::interval<
+    double, ivl::policies<ivl::save_state_nothing<ivl::rounded_arith_opp<double>>,
+                          ivl::checking_base<double>>>;
+
+inline double lo(const Interval& x) { return x.lower(); }
+inline double hi(const Interval& x) { return x.upper(); }
+
+/// A point of x, close to its centre (any rounding is fine: it only has to lie in x).
+inline double mid(const Interval& x) {
+  const double m = 0.5 * x.lower() + 0.5 * x.upper();
+  return std::clamp(m, x.lower(), x.upper());
+}
+
+/// Upper bound of hi - lo.
+inline double width(const Interval& x) { return boost::numeric::width(x); }
+
+/// Upper bound of max |x - c| over x, for a point c of x.
+inline double radius_about(const Interval& x, double c) {
+  return std::max(c - x.lower(), x.upper() - c);  // rounded upward
+}
+
+inline Interval hull(const Interval& a, const Interval& b) {
+  return Interval(std::min(a.lower(), b.lower()), std::max(a.upper(), b.upper()), true);
+}
+
+/// a ∩ b into out; false when they are disjoint.
+inline bool intersect(const Interval& a, const Interval& b, Interval& out) {
+  const double l = std::max(a.lower(), b.lower());
+  const double h = std::min(a.upper(), b.upper());
+  if (l > h) return false;
+  out = Interval(l, h, true);
+  return true;
+}
+
+inline bool contains(const Interval& x, double v) { return x.lower() <= v && v <= x.upper(); }
+inline bool contains_zero(const Interval& x) { return x.lower() <= 0.0 && 0.0 <= x.upper(); }
+inline bool subset(const Interval& a, const Interval& b) {
+  return b.lower() <= a.lower() && a.upper() <= b.upper();
+}
+/// a lies in the interior of b.
+inline bool strict_subset(const Interval& a, const Interval& b) {
+  return b.lower() < a.lower() && a.upper() < b.upper();
+}
+inline bool overlaps(const Interval& a, const Interval& b) {
+  return a.lower() <= b.upper() && b.lower() <= a.upper();
+}
+inline bool certainly_positive(const Interval& x) { return x.lower() > 0.0; }
+inline bool certainly_negative(const Interval& x) { return x.upper() < 0.0; }
+
+/// Largest |v| over x.
+inline double mag(const Interval& x) { return std::max(-x.lower(), x.upper()); }
+/// Smallest |v| over x.
+inline double mig(const Interval& x) {
+  if (x.lower() > 0.0) return x.lower();
+  if (x.upper() < 0.0) return -x.upper();
+  return 0.0;
+}
+
+inline Interval sqr(const Interval& x) { return boost::numeric::square(x); }
+
+/// √x over x ∩ [0, ∞) without switching the rounding mode: the upward square root of
+/// the lower bound, moved one ulp down, is a lower bound of the exact root.
+inline Interval sqrt_nonneg(const Interval& x) {
+  const double l = x.lower() <= 0.0 ? 0.0 : std::nextafter(std::sqrt(x.lower()), 0.0);
+  const double h = x.upper() <= 0.0 ? 0.0 : std::sqrt(x.upper());
+  return Interval(l, h, true);
+}
+
+/// [-r, r].
+inline Interval symmetric(double r) { return Interval(-r, r, true); }
+
+}  // namespace thom

@@ -1,0 +1,111 @@
+#include "arith/root_trig.hpp"
+
+#include <array>
+#include <limits>
+
+#include "arith/trig.hpp"
+
+namespace thom {
+namespace {
+
+constexpr int kMaxTerms = 16;      // enough for |t| ≤ 4 to below 1e-22
+constexpr double kSeriesMin = -4.0;
+constexpr double kSeriesMax = 1.0;  // C, S decrease and S' increases on (−∞, 1]
+
+// With u = −t:  C = Σ u^n/(2n)!,  S = Σ u^n/(2n+1)!,  S' = −Σ (n+1) u^n/(2n+3)!.
+struct SeriesTables {
+  std::array<Interval, kMaxTerms + 2> c, s, d;  // one past the last term, for the tail
+};
+
+const SeriesTables& tables() {
+  static const SeriesTables t = [] {
+    UpwardRounding up;
+    SeriesTables r;
+    Interval inv_fact(1.0);  // 1/m!, m running over 0, 1, 2, ...
+    std::array<Interval, 2 * kMaxTerms + 6> f;
+    for (int m = 0; m < static_cast<int>(f.size()); ++m) {
+      if (m > 0) inv_fact /= Interval(static_cast<double>(m));
+      f[m] = inv_fact;
+    }
+    for (int n = 0; n <= kMaxTerms + 1; ++n) {
+      r.c[n] = f[2 * n];
+      r.s[n] = f[2 * n + 1];
+      r.d[n] = Interval(static_cast<double>(n + 1)) * f[2 * n + 3];
+    }
+    return r;
+  }();
+  return t;
+}
+
+const Interval kWhole(-std::numeric_limits<double>::infinity(),
+                      std::numeric_limits<double>::infinity());
+
+// Horner sum of coeff[0..n) at u plus a bound on the tail. For |u| ≤ 4 successive terms
+// shrink by a factor ≤ 4/((2n+1)(2n+2)) < 1/2 once n ≥ 1, so the tail is at most twice
+// its first term, whatever the sign of u.
+Interval series(const std::array<Interval, kMaxTerms + 2>& coeff, int n, const Interval& u,
+                double abs_u) {
+  Interval p = coeff[n - 1];
+  for (int i = n - 2; i >= 0; --i) p = p * u + coeff[i];
+  const Interval tail = Interval(2.0) * boost::numeric::pow(Interval(abs_u), n) * coeff[n];
+  return p + symmetric(hi(tail));
+}
+
+int terms_for(double abs_u) {
+  // Smallest n with |u|^n/(2n)! below 2^-70 (the d and s tails are smaller still).
+  double term = 1.0;
+  int n = 1;
+  for (; n < kMaxTerms; ++n) {
+    term *= abs_u / ((2.0 * n - 1.0) * (2.0 * n));
+    if (term < 0x1p-70) break;
+  }
+  return n + 1;
+}
+
+RootTrig series_point(double t) {
+  const SeriesTables& tb = tables();
+  const double abs_u = std::abs(t);
+  const int n = terms_for(abs_u);
+  const Interval u(-t);
+  RootTrig r;
+  r.c = series(tb.c, n, u, abs_u);
+  r.s = series(tb.s, n, u, abs_u);
+  r.ds = -series(tb.d, n, u, abs_u);
+  return r;
+}
+
+// Monotone on [a, b] ⊂ [−4, 1]: C and S from their values at the ends, S' likewise.
+RootTrig series_range(double a, double b) {
+  if (a == b) return series_point(a);
+  const RootTrig ea = series_point(a), eb = series_point(b);
+  return {Interval(lo(eb.c), hi(ea.c), true), Interval(lo(eb.s), hi(ea.s), true),
+          Interval(lo(ea.ds), hi(eb.ds), true)};
+}
+
+// t ≥ 1: C = cos q, S = sin q / q, S' = (C − S)/(2t) with q = √t ≥ 1.
+RootTrig closed_range(const Interval& t) {
+  const Interval q = sqrt_nonneg(t);
+  const SinCos sc = sincos(q);
+  RootTrig r;
+  r.c = sc.cos;
+  r.s = sc.sin / q;
+  r.ds = (r.c - r.s) / (Interval(2.0) * t);
+  return r;
+}
+
+RootTrig hull(const RootTrig& a, const RootTrig& b) {
+  return {thom::hull(a.c, b.c), thom::hull(a.s, b.s), thom::hull(a.ds, b.ds)};
+}
+
+}  // namespace
+
+RootTrig root_trig(const Interval& t) {
+  const double a = lo(t), b = hi(t);
+  if (!(a >= kSeriesMin) || !(b < std::numeric_limits<double>::infinity()))
+    return {kWhole, kWhole, kWhole};
+  if (b <= kSeriesMax) return series_range(a, b);
+  if (a >= kSeriesMax) return closed_range(t);
+  return hull(series_range(a, kSeriesMax), closed_range(Interval(kSeriesMax, b, true)));
+}
+
+}  // namespace thom

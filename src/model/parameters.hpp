@@ -1,0 +1,36 @@
+// Geometric parameters of a 3R manipulator (modified Denavit–Hartenberg, ALGORITHM.md §1),
+// each an interval: a point manipulator is a box of zero width.
+#pragma once
+
+#include <array>
+#include <string_view>
+
+#include "arith/interval.hpp"
+
+namespace thom {
+
+struct Parameters {
+  Interval d2{1.0}, d3{0.0}, d4{0.0}, r2{0.0}, r3{0.0}, beta2{0.0}, beta3{0.0};
+
+  static constexpr std::array<std::string_view, 7> kNames = {"d2", "d3", "d4", "r2",
+                                                             "r3", "beta2", "beta3"};
+  Interval& operator[](int i);
+  const Interval& operator[](int i) const;
+  /// Every parameter is a single double.
+  bool is_point() const;
+};
+
+inline Interval& Parameters::operator[](int i) {
+  Interval* p[] = {&d2, &d3, &d4, &r2, &r3, &beta2, &beta3};
+  return *p[i];
+}
+inline const Interval& Parameters::operator[](int i) const {
+  return const_cast<Parameters&>(*this)[i];
+}
+inline bool Parameters::is_point() const {
+  for (int i = 0; i < 7; ++i)
+    if (lo((*this)[i]) != hi((*this)[i])) return false;
+  return true;
+}
+
+}  // namespace thom

@@ -1,0 +1,155 @@
+#include "newton/interval_newton.hpp"
+
+#include <Eigen/LU>
+#include <stdexcept>
+
+namespace thom {
+namespace {
+
+template <int N>
+bool preconditioner(const IMatrix<N>& jac, Eigen::Matrix<double, N, N>& y) {
+  const Eigen::Matrix<double, N, N> m = midpoint<N>(jac);
+  if (!m.allFinite()) return false;
+  Eigen::FullPivLU<Eigen::Matrix<double, N, N>> lu(m);
+  if (!lu.isInvertible()) return false;
+  y = lu.inverse();
+  return y.allFinite();
+}
+
+// The image N(X) of the operator, and whether it lies in the interior of X.
+template <int N>
+bool image(const SquareSystem<N>& sys, const Box<N>& x, const IMatrix<N>& jac, NewtonOperator op,
+           Box<N>& out, bool& interior, bool& empty) {
+  Eigen::Matrix<double, N, N> y;
+  if (!preconditioner<N>(jac, y)) return false;
+  const Point<N> c = midpoint<N>(x);
+  const IVector<N> fc = sys.value(point_box<N>(c));
+  const IVector<N> yf = mul<N>(y, fc);
+  const IMatrix<N> a = mul<N>(y, jac);
+  Box<N> d;  // X − c
+  for (int i = 0; i < N; ++i) d(i) = x(i) - Interval(c(i));
+  interior = true;
+  empty = false;
+  if (op == NewtonOperator::Krawczyk) {
+    for (int i = 0; i < N; ++i) {
+      Interval s = Interval(c(i)) - yf(i);
+      for (int j = 0; j < N; ++j) {
+        const Interval cij = (i == j ? Interval(1.0) : Interval(0.0)) - a(i, j);
+        s += cij * d(j);
+      }
+      out(i) = s;
+      if (!strict_subset(s, x(i))) interior = false;
+      Interval meet;
+      if (!intersect(s, x(i), meet)) empty = true;
+    }
+    return true;
+  }
+  // Hansen–Sengupta: Gauss–Seidel on A·(x − c) = −Y F(c), components updated in turn.
+  for (int i = 0; i < N; ++i) {
+    if (contains_zero(a(i, i))) {
+      out(i) = x(i);
+      interior = false;
+      continue;
+    }
+    Interval num = -yf(i);
+    for (int j = 0; j < N; ++j)
+      if (j != i) num -= a(i, j) * d(j);
+    const Interval xi = Interval(c(i)) + num / a(i, i);
+    out(i) = xi;
+    if (!strict_subset(xi, x(i))) interior = false;
+    Interval meet;
+    if (!intersect(xi, x(i), meet)) {
+      empty = true;
+      return true;
+    }
+    d(i) = meet - Interval(c(i));
+  }
+  return true;
+}
+
+template <int N>
+bool contracted(const Box<N>& before, const Box<N>& after, double min_ratio) {
+  for (int i = 0; i < N; ++i)
+    if (width(after(i)) <= (1.0 - min_ratio) * width(before(i))) return true;
+  return false;
+}
+
+}  // namespace
+
+template <int N>
+NewtonResult<N> newton_step(const SquareSystem<N>& sys, const Box<N>& x, const IMatrix<N>& jac,
+                            NewtonOperator op) {
+  Box<N> img;
+  bool interior = false, empty = false;
+  if (!image<N>(sys, x, jac, op, img, interior, empty)) return {NewtonVerdict::Stalled, x};
+  if (empty) return {NewtonVerdict::Empty, x};
+  Box<N> meet;
+  if (!box_intersect<N>(img, x, meet)) return {NewtonVerdict::Empty, x};
+  if (interior) return {NewtonVerdict::Unique, meet};
+  return {contracted<N>(x, meet, 0.0) ? NewtonVerdict::Contracted : NewtonVerdict::Stalled, meet};
+}
+
+template <int N>
+NewtonResult<N> newton_contract(const SquareSystem<N>& sys, const Box<N>& x, NewtonOperator op,
+                                int max_iter, double min_ratio) {
+  Box<N> cur = x;
+  for (int it = 0; it < max_iter; ++it) {
+    const NewtonResult<N> r = newton_step<N>(sys, cur, sys.jacobian(cur), op);
+    if (r.verdict == NewtonVerdict::Unique || r.verdict == NewtonVerdict::Empty) return r;
+    const bool progress = contracted<N>(cur, r.box, min_ratio);
+    cur = r.box;
+    if (!progress) return {it == 0 ? NewtonVerdict::Stalled : NewtonVerdict::Contracted, cur};
+  }
+  return {NewtonVerdict::Contracted, cur};
+}
+
+template <int N>
+Box<N> tighten(const SquareSystem<N>& sys, const Box<N>& u, NewtonOperator op, int max_iter) {
+  Box<N> cur = u;
+  for (int it = 0; it < max_iter; ++it) {
+    const NewtonResult<N> r = newton_step<N>(sys, cur, sys.jacobian(cur), op);
+    if (r.verdict == NewtonVerdict::Empty)
+      throw std::logic_error("interval Newton excluded a box proved to hold a root");
+    if (!(max_width<N>(r.box) < max_width<N>(cur))) return r.box;
+    cur = r.box;
+  }
+  return cur;
+}
+
+template <int N>
+bool prove_by_inflation(const SquareSystem<N>& sys, const Box<N>& around, const Box<N>& limit,
+                        NewtonOperator op, Box<N>& unique_box) {
+  Box<N> x = around;
+  for (int it = 0; it < 6; ++it) {
+    Box<N> inflated;
+    for (int i = 0; i < N; ++i) {
+      const double c = mid(x(i));
+      const double r = 1.1 * radius_about(x(i), c) + 1e-15 * (1.0 + std::abs(c));
+      inflated(i) = Interval(c) + symmetric(r);
+    }
+    if (!box_intersect<N>(inflated, limit, x)) return false;
+    Box<N> img;
+    bool interior = false, empty = false;
+    if (!image<N>(sys, x, sys.jacobian(x), op, img, interior, empty) || empty) return false;
+    if (interior) {
+      unique_box = x;
+      return true;
+    }
+    x = img;
+  }
+  return false;
+}
+
+#define THOM_INSTANTIATE(N)                                                                   \
+  template NewtonResult<N> newton_step<N>(const SquareSystem<N>&, const Box<N>&,              \
+                                          const IMatrix<N>&, NewtonOperator);                 \
+  template NewtonResult<N> newton_contract<N>(const SquareSystem<N>&, const Box<N>&,          \
+                                              NewtonOperator, int, double);                   \
+  template Box<N> tighten<N>(const SquareSystem<N>&, const Box<N>&, NewtonOperator, int);     \
+  template bool prove_by_inflation<N>(const SquareSystem<N>&, const Box<N>&, const Box<N>&,   \
+                                      NewtonOperator, Box<N>&);
+THOM_INSTANTIATE(2)
+THOM_INSTANTIATE(4)
+#undef THOM_INSTANTIATE
+
+}  // namespace thom

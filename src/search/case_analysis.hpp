@@ -1,0 +1,76 @@
+// One manipulator (or parameter box): its systems, its internal motion, how its search
+// domains split into work items, and the serial search of one item. A parallel driver
+// distributes the items; `resolve` turns the collected results into the answer.
+#pragma once
+
+#include <memory>
+#include <variant>
+
+#include "model/kinematic_map.hpp"
+#include "search/branch_and_bound.hpp"
+#include "search/cusp_search.hpp"
+#include "search/internal_motion.hpp"
+#include "search/joint_domain.hpp"
+#include "search/node_search.hpp"
+#include "search/settings.hpp"
+#include "search/work.hpp"
+#include "systems/ball_system.hpp"
+#include "systems/cusp_system.hpp"
+#include "systems/map_readings.hpp"
+
+namespace thom {
+
+class CaseAnalysis {
+ public:
+  CaseAnalysis(const Parameters& params, const SearchSettings& settings);
+
+  const Parameters& parameters() const { return map_.parameters(); }
+  const SearchSettings& settings() const { return settings_; }
+  const KinematicMap& map() const { return map_; }
+  const CuspSystem& cusp_system() const { return cusp_; }
+  const BallSystem& ball_system() const { return ball_; }
+  const MapReadings& readings() const { return readings_; }
+  const JointDomain& domain() const { return domain_; }
+  const InternalMotion& internal_motion() const { return im_; }
+
+  /// The cusp items first (they are fast, and node results are resolved against them).
+  std::vector<WorkItem> initial_items(std::int32_t cell, std::uint64_t& next_id) const;
+
+  /// Runs one item to the end.
+  ItemResult run(const WorkItem& item) const;
+
+ private:
+  KinematicMap map_;
+  SearchSettings settings_;
+  CuspSystem cusp_;
+  BallSystem ball_;
+  MapReadings readings_;
+  InternalMotion im_;
+  JointDomain domain_;
+};
+
+/// A work item being searched, in slices, able to hand part of its boxes to another
+/// worker (load balancing on request).
+class ItemRunner {
+ public:
+  ItemRunner(const CaseAnalysis& analysis, const WorkItem& item);
+  ~ItemRunner();
+
+  /// Processes up to `budget` boxes; true when the item is finished.
+  bool step(std::size_t budget);
+  std::size_t pending() const;
+  /// Takes up to `count` pending boxes off the bottom of the stack.
+  std::vector<FlatBox> donate(std::size_t count);
+  /// Everything concluded so far.
+  ItemResult result() const;
+
+ private:
+  struct Cusp;
+  struct Node;
+  const WorkItem item_;
+  std::unique_ptr<Cusp> cusp_;
+  std::unique_ptr<Node> node_;
+  double seconds_ = 0.0;
+};
+
+}  // namespace thom

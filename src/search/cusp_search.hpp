@@ -1,0 +1,40 @@
+// Branch and bound for cusps on joint boxes: exclusion by σ and by the cusp system,
+// interval Newton, and the checks of paper §4.2.1 on every root (σ may vanish, w ≠ 0,
+// Df ≠ 0) before anything is called a cusp.
+#pragma once
+
+#include <vector>
+
+#include "search/joint_domain.hpp"
+#include "search/records.hpp"
+#include "search/settings.hpp"
+#include "search/stats.hpp"
+#include "systems/cusp_system.hpp"
+
+namespace thom {
+
+class CuspProblem {
+ public:
+  using BoxType = Box<2>;
+
+  CuspProblem(const CuspSystem& system, const JointDomain& domain, const SearchSettings& settings);
+
+  void process(const Box<2>& x, std::vector<Box<2>>& children, SearchStats& stats);
+
+  std::vector<CuspRecord> cusps;
+  std::vector<UndecidedBox<2>> undecided;
+
+ private:
+  void certify(const Box<2>& unique, SearchStats& stats);
+
+  const CuspSystem& sys_;
+  const JointDomain& domain_;
+  const SearchSettings& settings_;
+};
+
+/// Index of the coordinate to bisect: the largest smear |J_ij|·w_j summed over rows,
+/// relative to each row's total (Ibex's "smearsumrel").
+template <int N>
+int smear_direction(const IMatrix<N>& jac, const Box<N>& x);
+
+}  // namespace thom

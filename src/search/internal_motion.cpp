@@ -1,0 +1,75 @@
+#include "search/internal_motion.hpp"
+
+#include <algorithm>
+
+#include "arith/interval_eigen.hpp"
+#include "trig/trig_bundle.hpp"
+
+namespace thom {
+namespace {
+
+constexpr double kMinWidth = 1e-12;
+
+struct AxisOffset {
+  TrigBundle bundle;  // p_x, p_y, p_x'
+  IVector<3> at(const Interval& t3) const {
+    thread_local Harmonics h;
+    evaluate_harmonics(bundle.waves(), Interval(0.0), t3, h);
+    return IVector<3>(bundle.value(0, h), bundle.value(1, h), bundle.value(2, h));
+  }
+};
+
+}  // namespace
+
+InternalMotion find_internal_motion(const KinematicMap& map, const Interval& theta3,
+                                    double band_width) {
+  UpwardRounding up;
+  const AxisOffset p{TrigBundle({map.axis2_offset(0), map.axis2_offset(1),
+                                 map.axis2_offset(0).derivative(1)})};
+  std::vector<Interval> stack = {theta3}, found;
+  while (!stack.empty()) {
+    Interval x = stack.back();
+    stack.pop_back();
+    IVector<3> v = p.at(x);
+    if (!contains_zero(v(0)) || !contains_zero(v(1))) continue;
+    // 1-D interval Newton on p_x narrows x to the hull of the zeros over the parameters.
+    bool stalled = false, empty = false;
+    while (!contains_zero(v(2))) {
+      const double c = mid(x);
+      const Interval n = Interval(c) - p.at(Interval(c))(0) / v(2);
+      Interval next;
+      if (!intersect(n, x, next)) {
+        empty = true;
+        break;
+      }
+      stalled = !(width(next) < 0.9 * width(x));
+      x = next;
+      v = p.at(x);
+      if (stalled) break;
+    }
+    if (empty || !contains_zero(v(0)) || !contains_zero(v(1))) continue;
+    if (stalled || width(x) < kMinWidth) {
+      found.push_back(x);
+      continue;
+    }
+    const double m = mid(x);
+    stack.push_back(Interval(m, hi(x), true));
+    stack.push_back(Interval(lo(x), m, true));
+  }
+  std::sort(found.begin(), found.end(),
+            [](const Interval& a, const Interval& b) { return lo(a) < lo(b); });
+  InternalMotion im;
+  for (const Interval& f : found) {
+    if (!im.lines.empty() && lo(f) <= hi(im.lines.back()))
+      im.lines.back() = hull(im.lines.back(), f);
+    else
+      im.lines.push_back(f);
+  }
+  for (const Interval& line : im.lines) {
+    const double half = 0.5 * std::max(band_width - width(line), 0.0);
+    im.bands.push_back(line + symmetric(half));
+  }
+  return im;
+}
+
+}  // namespace thom

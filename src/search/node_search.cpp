@@ -1,0 +1,90 @@
+#include "search/node_search.hpp"
+
+#include "search/ball_domain.hpp"
+#include "search/cusp_search.hpp"
+
+namespace thom {
+
+NodeProblem::NodeProblem(const BallSystem& ball, const MapReadings& map, const JointDomain& domain,
+                         const SearchSettings& settings)
+    : ball_(ball), map_(map), domain_(domain), settings_(settings), limit_(BallDomain::box()) {}
+
+bool NodeProblem::excluded_by_pair(const Box<4>& x) const {
+  Box<2> plus, minus;
+  if (!pair_points(x, plus, minus)) return true;  // only r < 0: complex pairs
+  // x+ − x− = 2√r u must stay in the square of lifts (other lifts are the same pairs).
+  const double dmax = BallDomain::max_difference();
+  for (int i = 0; i < 2; ++i)
+    if (mig(plus(i) - minus(i)) > dmax) return true;
+  if (domain_.locate(plus) == Where::Outside || domain_.locate(minus) == Where::Outside)
+    return true;
+  if (domain_.locate_band(plus) == Where::Inside || domain_.locate_band(minus) == Where::Inside)
+    return true;
+  Interval sp, sm;
+  IVector<2> fp, fm;
+  map_.sigma_and_image(plus, sp, fp);
+  if (!contains_zero(sp)) return true;
+  map_.sigma_and_image(minus, sm, fm);
+  if (!contains_zero(sm)) return true;
+  return !overlaps(fp(0), fm(0)) || !overlaps(fp(1), fm(1));
+}
+
+void NodeProblem::process(const Box<4>& x, std::vector<Box<4>>& children, SearchStats& stats) {
+  if (excluded_by_pair(x)) {
+    ++stats.excluded;
+    return;
+  }
+  IVector<4> v;
+  IMatrix<4> jac;
+  ball_.evaluate(x, &v, &jac);
+  for (int i = 0; i < 4; ++i)
+    if (!contains_zero(v(i))) {
+      ++stats.excluded;
+      return;
+    }
+  ++stats.newton_calls;
+  const NewtonResult<4> nr = newton_step<4>(ball_, x, jac, settings_.newton);
+  switch (nr.verdict) {
+    case NewtonVerdict::Empty:
+      ++stats.excluded;
+      return;
+    case NewtonVerdict::Unique:
+      certify(nr.box, stats);
+      return;
+    case NewtonVerdict::Contracted:
+      if (max_width<4>(nr.box) < 0.5 * max_width<4>(x)) {
+        children.push_back(nr.box);
+        return;
+      }
+      break;
+    case NewtonVerdict::Stalled:
+      break;
+  }
+  const Box<4>& y = nr.box;
+  if (max_width<4>(y) < 1e-2) {
+    Box<4> u;
+    ++stats.newton_calls;
+    if (prove_by_inflation<4>(ball_, y, limit_, settings_.newton, u)) {
+      certify(u, stats);
+      return;
+    }
+  }
+  if (max_width<4>(y) < settings_.node_precision) {
+    ++stats.indeterminate;
+    undecided.push_back({y, Undecided::AtPrecision});
+    return;
+  }
+  ++stats.bisections;
+  const auto halves = bisect<4>(y, smear_direction<4>(jac, y));
+  children.push_back(halves.first);
+  children.push_back(halves.second);
+}
+
+void NodeProblem::certify(const Box<4>& unique, SearchStats& stats) {
+  const Box<4> tight = tighten<4>(ball_, unique, settings_.newton);
+  if (hi(tight(kR)) < 0.0) return;  // a complex-conjugate pair: no real node
+  ++stats.solutions;
+  roots.push_back({unique, tight});
+}
+
+}  // namespace thom

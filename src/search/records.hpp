@@ -1,0 +1,47 @@
+// What the searches report. Every certified root carries two boxes: `unique`, in which
+// interval Newton proved exactly one root (for every parameter of the box), and `tight`,
+// a much smaller box inside it that still contains the root.
+#pragma once
+
+#include <vector>
+
+#include "arith/box.hpp"
+
+namespace thom {
+
+/// A cusp in joint space (θ2, θ3) and its image (ρ², z).
+struct CuspRecord {
+  Box<2> unique;
+  Box<2> tight;
+  Box<2> workspace;
+};
+
+/// A certified root of the ball system, in ball coordinates (m2, m3, r, φ). With r > 0
+/// it is a node pair; with r ∋ 0 it is resolved against the certified cusps.
+struct BallRoot {
+  Box<4> unique;
+  Box<4> tight;
+};
+
+/// A node: two joint points with one singular image, in canonical order (first has the
+/// smaller θ2), reduced to [−π, π).
+struct NodeRecord {
+  Box<2> first;
+  Box<2> second;
+  Box<2> workspace;
+  Box<4> ball;  // the tight ball box it was certified from
+};
+
+enum class Undecided : int {
+  AtPrecision = 0,   // box reached the precision without a conclusion
+  Degenerate = 1,    // a root was certified but its nature (cusp? node?) is undecided
+  Boundary = 2,      // a certified root on the border of J or of a band
+};
+
+template <int N>
+struct UndecidedBox {
+  Box<N> box;
+  Undecided why = Undecided::AtPrecision;
+};
+
+}  // namespace thom

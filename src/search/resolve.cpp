@@ -1,0 +1,201 @@
+#include "search/resolve.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "arith/constants.hpp"
+#include "arith/trig.hpp"
+#include "systems/pair_system.hpp"
+
+namespace thom {
+
+void CaseCollector::add(const ItemResult& r) {
+  if (r.kind == SearchKind::Cusp) {
+    cusps_.insert(cusps_.end(), r.cusps.begin(), r.cusps.end());
+    cusp_undecided_.insert(cusp_undecided_.end(), r.cusp_undecided.begin(), r.cusp_undecided.end());
+    cusp_stats_ += r.stats;
+    cusp_seconds_ += r.seconds;
+    ++cusp_items_;
+  } else {
+    ball_roots_.insert(ball_roots_.end(), r.ball_roots.begin(), r.ball_roots.end());
+    node_undecided_.insert(node_undecided_.end(), r.node_undecided.begin(), r.node_undecided.end());
+    node_stats_ += r.stats;
+    node_seconds_ += r.seconds;
+    ++node_items_;
+  }
+}
+
+namespace {
+
+template <int N>
+bool box_less(const Box<N>& a, const Box<N>& b) {
+  for (int i = 0; i < N; ++i) {
+    if (lo(a(i)) != lo(b(i))) return lo(a(i)) < lo(b(i));
+    if (hi(a(i)) != hi(b(i))) return hi(a(i)) < hi(b(i));
+  }
+  return false;
+}
+
+// b shifted by the multiple of 2π (per coordinate) that brings its midpoint nearest to
+// the midpoint of `near`.
+Box<2> align(const Box<2>& b, const Box<2>& near) {
+  Box<2> r;
+  for (int i = 0; i < 2; ++i) {
+    const double k = std::round((mid(near(i)) - mid(b(i))) / 6.283185307179586);
+    r(i) = b(i) + Interval(k) * two_pi_interval();
+  }
+  return r;
+}
+
+// The kernel direction u(φ) ∥ w for some φ of `phi`: cos φ·w2 − sin φ·w1 has strictly
+// opposite signs at the two ends (intermediate value theorem).
+bool kernel_angle_in(const Interval& phi, const IVector<2>& w) {
+  const SinCos a = sincos_point(lo(phi)), b = sincos_point(hi(phi));
+  const Interval ga = a.cos * w(1) - a.sin * w(0);
+  const Interval gb = b.cos * w(1) - b.sin * w(0);
+  return (certainly_positive(ga) && certainly_negative(gb)) ||
+         (certainly_negative(ga) && certainly_positive(gb));
+}
+
+// A ball root with r ∋ 0 is the cusp c when c (in some lift) lies in its m-range and
+// the kernel direction at c in its φ-range: then (c, 0, φ_c) is a root in the uniqueness
+// box, so it is the only one, and has r = 0.
+bool is_cusp_root(const BallRoot& b, const CuspRecord& c, const CuspSystem& sys) {
+  const Box<2> m(b.unique(kM2), b.unique(kM3));
+  const Box<2> t = align(c.tight, m);
+  if (!box_subset<2>(t, m)) return false;
+  return kernel_angle_in(b.unique(kPhi), sys.read(t).w);
+}
+
+bool same_node(const NodeRecord& a, const NodeRecord& b, const MapReadings& map) {
+  // Put b's points in a's lifts, in either order, and prove a unique node in the hull.
+  for (int swap = 0; swap < 2; ++swap) {
+    const Box<2> b1 = align(swap ? b.second : b.first, a.first);
+    const Box<2> b2 = align(swap ? b.first : b.second, a.second);
+    if (!box_overlaps<2>(b1, a.first) || !box_overlaps<2>(b2, a.second)) continue;
+    const Box<4> hull = box_hull<4>(PairSystem::join(a.first, a.second), PairSystem::join(b1, b2));
+    const PairSystem sys(map);
+    Box<4> u;
+    const Box<4> limit = hull + Box<4>::Constant(symmetric(1e-6));
+    if (prove_by_inflation<4>(sys, hull, limit, NewtonOperator::Krawczyk, u)) return true;
+  }
+  return false;
+}
+
+bool might_be_same_node(const NodeRecord& a, const NodeRecord& b) {
+  for (int swap = 0; swap < 2; ++swap) {
+    const Box<2>& b1 = swap ? b.second : b.first;
+    const Box<2>& b2 = swap ? b.first : b.second;
+    auto near = [](const Box<2>& x, const Box<2>& y) {
+      return locate_mod_2pi(x(0), y(0)) != Where::Outside && locate_mod_2pi(x(1), y(1)) != Where::Outside;
+    };
+    if (near(b1, a.first) && near(b2, a.second)) return true;
+  }
+  return false;
+}
+
+}  // namespace
+
+std::vector<CuspRecord> merge_cusps(std::vector<CuspRecord> raw,
+                                    std::vector<UndecidedBox<2>>& undecided) {
+  std::sort(raw.begin(), raw.end(),
+            [](const CuspRecord& a, const CuspRecord& b) { return box_less<2>(a.tight, b.tight); });
+  std::vector<CuspRecord> kept;
+  for (const CuspRecord& c : raw) {
+    bool merged = false;
+    for (CuspRecord& k : kept) {
+      if (!box_overlaps<2>(c.unique, k.unique)) continue;
+      if (box_subset<2>(c.tight, k.unique) || box_subset<2>(k.tight, c.unique)) {
+        merged = true;  // the same root; keep the first (deterministic) record
+        break;
+      }
+      if (box_overlaps<2>(c.tight, k.tight)) {
+        undecided.push_back({c.tight, Undecided::Degenerate});
+        merged = true;
+        break;
+      }
+    }
+    if (!merged) kept.push_back(c);
+  }
+  return kept;
+}
+
+CaseReport CaseCollector::resolve(const CaseAnalysis& analysis) const {
+  UpwardRounding up;
+  CaseReport rep;
+  const SearchSettings& s = analysis.settings();
+  rep.cusps_searched = s.search_cusps;
+  rep.nodes_searched = s.search_nodes;
+  rep.cusp_stats = cusp_stats_;
+  rep.node_stats = node_stats_;
+  rep.cusp_seconds = cusp_seconds_;
+  rep.node_seconds = node_seconds_;
+  rep.cusp_undecided = cusp_undecided_;
+  rep.node_undecided = node_undecided_;
+  rep.cusps = merge_cusps(cusps_, rep.cusp_undecided);
+
+  const JointDomain& dom = analysis.domain();
+  std::vector<BallRoot> roots = ball_roots_;
+  std::sort(roots.begin(), roots.end(),
+            [](const BallRoot& a, const BallRoot& b) { return box_less<4>(a.tight, b.tight); });
+  std::vector<int> cusp_hits(rep.cusps.size(), 0);
+  std::vector<NodeRecord> candidates;
+  for (const BallRoot& b : roots) {
+    if (contains_zero(b.tight(kR))) {
+      bool matched = false;
+      for (std::size_t i = 0; i < rep.cusps.size() && !matched; ++i)
+        if (is_cusp_root(b, rep.cusps[i], analysis.cusp_system())) {
+          matched = true;
+          ++cusp_hits[i];
+        }
+      if (matched) continue;
+      const Box<2> m(b.tight(kM2), b.tight(kM3));
+      if (dom.locate(m) == Where::Outside || dom.locate_band(m) == Where::Inside) continue;
+      rep.node_undecided.push_back({b.tight, Undecided::Degenerate});
+      continue;
+    }
+    NodeRecord n;
+    Box<2> plus, minus;
+    pair_points(b.tight, plus, minus);
+    plus = JointDomain::reduce(plus);
+    minus = JointDomain::reduce(minus);
+    const Where wp = dom.locate(plus), wm = dom.locate(minus);
+    if (wp == Where::Outside || wm == Where::Outside) continue;
+    const Where bp = dom.locate_band(plus), bm = dom.locate_band(minus);
+    if (bp == Where::Inside || bm == Where::Inside) continue;
+    if (wp != Where::Inside || wm != Where::Inside || bp != Where::Outside || bm != Where::Outside) {
+      rep.node_undecided.push_back({b.tight, Undecided::Boundary});
+      continue;
+    }
+    const bool plus_first = mid(plus(0)) < mid(minus(0)) ||
+                            (mid(plus(0)) == mid(minus(0)) && mid(plus(1)) < mid(minus(1)));
+    n.first = plus_first ? plus : minus;
+    n.second = plus_first ? minus : plus;
+    n.ball = b.tight;
+    const auto ra = analysis.readings().read(n.first), rb = analysis.readings().read(n.second);
+    for (int i = 0; i < 2; ++i)
+      if (!intersect(ra.f(i), rb.f(i), n.workspace(i))) n.workspace(i) = hull(ra.f(i), rb.f(i));
+    candidates.push_back(n);
+  }
+  for (const int h : cusp_hits) rep.ball_roots_at_cusps += h > 0 ? 1 : 0;
+  if (s.search_nodes)
+    for (const int h : cusp_hits) rep.cusps_without_ball_root += h == 0 ? 1 : 0;
+
+  std::sort(candidates.begin(), candidates.end(), [](const NodeRecord& a, const NodeRecord& b) {
+    return box_less<2>(a.first, b.first);
+  });
+  for (const NodeRecord& n : candidates) {
+    bool merged = false;
+    for (const NodeRecord& k : rep.nodes) {
+      if (!might_be_same_node(n, k)) continue;
+      merged = true;
+      if (!same_node(n, k, analysis.readings()))
+        rep.node_undecided.push_back({n.ball, Undecided::Degenerate});
+      break;
+    }
+    if (!merged) rep.nodes.push_back(n);
+  }
+  return rep;
+}
+
+}  // namespace thom

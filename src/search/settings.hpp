@@ -1,0 +1,26 @@
+// What a search is asked to do: the joint box, precisions and solver choices.
+#pragma once
+
+#include "arith/interval.hpp"
+#include "newton/interval_newton.hpp"
+
+namespace thom {
+
+struct SearchSettings {
+  Interval theta2{-3.1415, 3.1415};  // the joint box J
+  Interval theta3{-3.1415, 3.1415};
+  double cusp_precision = 1e-4;   // boxes narrower than this are left indeterminate
+  double node_precision = 2.5e-10;
+  double band_width = 0.0;        // width of each internal-motion band; 0: cusp_precision
+  NewtonOperator newton = NewtonOperator::HansenSengupta;
+  int cusp_split = 4;             // work items per axis of each cusp domain box
+  int node_split_m = 8;           // work items per m axis of the ball domain
+  int node_split_r = 2;
+  int node_split_phi = 2;
+  bool search_cusps = true;
+  bool search_nodes = true;
+
+  double band() const { return band_width > 0.0 ? band_width : cusp_precision; }
+};
+
+}  // namespace thom

@@ -1,0 +1,51 @@
+// Units of work that a parallel driver hands out, and what comes back. Plain data, so
+// any transport (MPI messages, checkpoint files) can carry them.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "search/records.hpp"
+#include "search/stats.hpp"
+
+namespace thom {
+
+enum class SearchKind : int { Cusp = 0, Node = 1 };
+
+/// A box of up to 4 dimensions as (lo, hi) pairs.
+using FlatBox = std::array<double, 8>;
+
+template <int N>
+FlatBox flatten(const Box<N>& b) {
+  FlatBox f{};
+  for (int i = 0; i < N; ++i) f[2 * i] = lo(b(i)), f[2 * i + 1] = hi(b(i));
+  return f;
+}
+template <int N>
+Box<N> unflatten(const FlatBox& f) {
+  Box<N> b;
+  for (int i = 0; i < N; ++i) b(i) = Interval(f[2 * i], f[2 * i + 1], true);
+  return b;
+}
+
+struct WorkItem {
+  std::uint64_t id = 0;
+  std::int32_t cell = 0;  // the parameter box (sweep cell) it belongs to
+  SearchKind kind = SearchKind::Cusp;
+  std::vector<FlatBox> boxes;
+};
+
+struct ItemResult {
+  std::uint64_t id = 0;
+  std::int32_t cell = 0;
+  SearchKind kind = SearchKind::Cusp;
+  std::vector<CuspRecord> cusps;
+  std::vector<UndecidedBox<2>> cusp_undecided;
+  std::vector<BallRoot> ball_roots;
+  std::vector<UndecidedBox<4>> node_undecided;
+  SearchStats stats;
+  double seconds = 0.0;
+};
+
+}  // namespace thom

@@ -1,0 +1,57 @@
+#include "systems/cusp_system.hpp"
+
+namespace thom {
+
+CuspSystem::CuspSystem(const KinematicMap& map) {
+  UpwardRounding up;
+  const TrigPoly w1 = -map.dsigma(1);
+  const TrigPoly w2 = map.dsigma(0);
+  const TrigPoly F1 = map.df(0, 0) * w1 + map.df(0, 1) * w2;
+  const TrigPoly F2 = map.df(1, 0) * w1 + map.df(1, 1) * w2;
+  bundle_ = TrigBundle({F1, F2, F1.derivative(0), F1.derivative(1), F2.derivative(0),
+                        F2.derivative(1), map.sigma(), w1, w2, map.df(0, 0), map.df(0, 1),
+                        map.df(1, 0), map.df(1, 1), map.f(0), map.f(1)});
+}
+
+namespace {
+Harmonics& scratch() {
+  thread_local Harmonics h;
+  return h;
+}
+}  // namespace
+
+IVector<2> CuspSystem::value(const Box<2>& box) const {
+  Harmonics& h = scratch();
+  evaluate_harmonics(bundle_.waves(), box(0), box(1), h);
+  return IVector<2>(bundle_.value(kF1, h), bundle_.value(kF2, h));
+}
+
+IMatrix<2> CuspSystem::jacobian(const Box<2>& box) const {
+  Harmonics& h = scratch();
+  evaluate_harmonics(bundle_.waves(), box(0), box(1), h);
+  IMatrix<2> j;
+  j << bundle_.value(kJ11, h), bundle_.value(kJ12, h), bundle_.value(kJ21, h),
+      bundle_.value(kJ22, h);
+  return j;
+}
+
+CuspSystem::Reading CuspSystem::read(const Box<2>& box) const {
+  Harmonics& h = scratch();
+  evaluate_harmonics(bundle_.waves(), box(0), box(1), h);
+  Reading r;
+  r.F = IVector<2>(bundle_.value(kF1, h), bundle_.value(kF2, h));
+  r.sigma = bundle_.value(kSigma, h);
+  r.w = IVector<2>(bundle_.value(kW1, h), bundle_.value(kW2, h));
+  r.df << bundle_.value(kDf11, h), bundle_.value(kDf12, h), bundle_.value(kDf21, h),
+      bundle_.value(kDf22, h);
+  r.image = IVector<2>(bundle_.value(kRho2, h), bundle_.value(kZ, h));
+  return r;
+}
+
+IVector<2> CuspSystem::image(const Box<2>& box) const {
+  Harmonics& h = scratch();
+  evaluate_harmonics(bundle_.waves(), box(0), box(1), h);
+  return IVector<2>(bundle_.value(kRho2, h), bundle_.value(kZ, h));
+}
+
+}  // namespace thom

@@ -1,0 +1,38 @@
+// The cusp system (paper eq. 2): Df(θ)·w(θ) = 0 with w = (−∂σ/∂θ3, ∂σ/∂θ2), i.e. the
+// kernel of Df is tangent to the singular set {σ = 0}. Its roots with w ≠ 0 and
+// Df ≠ 0 are exactly the cusps (in joint space); where w = 0 it has other roots.
+#pragma once
+
+#include "model/kinematic_map.hpp"
+#include "newton/square_system.hpp"
+#include "trig/trig_bundle.hpp"
+
+namespace thom {
+
+class CuspSystem final : public SquareSystem<2> {
+ public:
+  explicit CuspSystem(const KinematicMap& map);
+
+  IVector<2> value(const Box<2>& box) const override;
+  IMatrix<2> jacobian(const Box<2>& box) const override;
+
+  /// Everything the cusp search reads on one box, from one harmonic table.
+  struct Reading {
+    IVector<2> F;      // Df·w
+    Interval sigma;    // σ
+    IVector<2> w;      // (−σ_θ3, σ_θ2)
+    IMatrix<2> df;     // Df
+    IVector<2> image;  // f = (ρ², z)
+  };
+  Reading read(const Box<2>& box) const;
+
+  /// f = (ρ², z) over a box.
+  IVector<2> image(const Box<2>& box) const;
+
+ private:
+  enum Poly { kF1, kF2, kJ11, kJ12, kJ21, kJ22, kSigma, kW1, kW2, kDf11, kDf12, kDf21, kDf22,
+              kRho2, kZ, kCount };
+  TrigBundle bundle_;
+};
+
+}  // namespace thom

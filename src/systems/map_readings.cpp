@@ -1,0 +1,29 @@
+#include "systems/map_readings.hpp"
+
+namespace thom {
+
+MapReadings::MapReadings(const KinematicMap& map)
+    : all_({map.f(0), map.f(1), map.df(0, 0), map.df(0, 1), map.df(1, 0), map.df(1, 1),
+            map.sigma(), map.dsigma(0), map.dsigma(1)}),
+      cheap_({map.sigma(), map.f(0), map.f(1)}) {}
+
+MapReadings::Reading MapReadings::read(const Box<2>& theta) const {
+  thread_local Harmonics h;
+  evaluate_harmonics(all_.waves(), theta(0), theta(1), h);
+  Reading r;
+  r.f = IVector<2>(all_.value(kRho2, h), all_.value(kZ, h));
+  r.df << all_.value(kDf11, h), all_.value(kDf12, h), all_.value(kDf21, h),
+      all_.value(kDf22, h);
+  r.sigma = all_.value(kSigma, h);
+  r.dsigma = IVector<2>(all_.value(kDs2, h), all_.value(kDs3, h));
+  return r;
+}
+
+void MapReadings::sigma_and_image(const Box<2>& theta, Interval& sigma, IVector<2>& f) const {
+  thread_local Harmonics h;
+  evaluate_harmonics(cheap_.waves(), theta(0), theta(1), h);
+  sigma = cheap_.value(0, h);
+  f = IVector<2>(cheap_.value(1, h), cheap_.value(2, h));
+}
+
+}  // namespace thom

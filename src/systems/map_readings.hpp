@@ -1,0 +1,31 @@
+// f = (ρ², z), Df, σ and ∇σ of a kinematic map over a joint box, from one harmonic table.
+#pragma once
+
+#include "arith/box.hpp"
+#include "model/kinematic_map.hpp"
+#include "trig/trig_bundle.hpp"
+
+namespace thom {
+
+class MapReadings {
+ public:
+  explicit MapReadings(const KinematicMap& map);
+
+  struct Reading {
+    IVector<2> f;
+    IMatrix<2> df;
+    Interval sigma;
+    IVector<2> dsigma;
+  };
+  /// All quantities over the joint box θ.
+  Reading read(const Box<2>& theta) const;
+  /// Only σ and f (the cheap pruning tests of the node search).
+  void sigma_and_image(const Box<2>& theta, Interval& sigma, IVector<2>& f) const;
+
+ private:
+  enum Poly { kRho2, kZ, kDf11, kDf12, kDf21, kDf22, kSigma, kDs2, kDs3 };
+  TrigBundle all_;
+  TrigBundle cheap_;  // σ, ρ², z
+};
+
+}  // namespace thom

@@ -1,0 +1,24 @@
+// System (3) of the paper on a pair of joint points (a, b):
+//   f(a) − f(b) = 0,  σ(a) = 0,  σ(b) = 0.
+// Singular on the diagonal a = b, regular at a node pair; thom uses it only to prove
+// that two certified node boxes (from different lifts of the torus) are one node.
+#pragma once
+
+#include "newton/square_system.hpp"
+#include "systems/map_readings.hpp"
+
+namespace thom {
+
+class PairSystem final : public SquareSystem<4> {
+ public:
+  explicit PairSystem(const MapReadings& map) : map_(map) {}
+  IVector<4> value(const Box<4>& box) const override;
+  IMatrix<4> jacobian(const Box<4>& box) const override;
+
+  static Box<4> join(const Box<2>& a, const Box<2>& b) { return Box<4>(a(0), a(1), b(0), b(1)); }
+
+ private:
+  const MapReadings& map_;
+};
+
+}  // namespace thom

@@ -1,0 +1,59 @@
+// Trigonometric polynomials in θ = (θ2, θ3):  Σ_k a_k cos(k·θ) + b_k sin(k·θ),
+// with interval coefficients (so one polynomial stands for every manipulator of a
+// parameter box). Sums, products and derivatives are exact up to the outward rounding
+// of the coefficients; nothing is approximated by finite differences.
+#pragma once
+
+#include <vector>
+
+#include "arith/interval.hpp"
+#include "trig/wave.hpp"
+
+namespace thom {
+
+class TrigPoly {
+ public:
+  struct Term {
+    Wave k;      // normalised
+    Interval a;  // coefficient of cos(k·θ)
+    Interval b;  // coefficient of sin(k·θ); zero for k = 0
+  };
+
+  TrigPoly() = default;
+  static TrigPoly constant(const Interval& c);
+  static TrigPoly cos_wave(Wave k, const Interval& coeff = Interval(1.0));
+  static TrigPoly sin_wave(Wave k, const Interval& coeff = Interval(1.0));
+  /// cos θ_var and sin θ_var (var 0 is θ2, 1 is θ3).
+  static TrigPoly cos_of(int var);
+  static TrigPoly sin_of(int var);
+
+  TrigPoly& operator+=(const TrigPoly& o);
+  TrigPoly& operator-=(const TrigPoly& o);
+  TrigPoly& operator*=(const Interval& c);
+  friend TrigPoly operator+(TrigPoly p, const TrigPoly& q) { return p += q; }
+  friend TrigPoly operator-(TrigPoly p, const TrigPoly& q) { return p -= q; }
+  friend TrigPoly operator*(TrigPoly p, const Interval& c) { return p *= c; }
+  friend TrigPoly operator*(const Interval& c, TrigPoly p) { return p *= c; }
+  friend TrigPoly operator-(TrigPoly p) { return p *= Interval(-1.0); }
+  friend TrigPoly operator*(const TrigPoly& p, const TrigPoly& q);
+
+  /// ∂/∂θ_var.
+  TrigPoly derivative(int var) const;
+
+  /// Terms sorted by wave, each wave once; terms whose coefficients are exactly zero
+  /// are dropped.
+  const std::vector<Term>& terms() const { return terms_; }
+  bool is_zero() const { return terms_.empty(); }
+  /// Largest |k_var| over the terms.
+  int degree(int var) const;
+
+  /// The value at one point (a reference evaluation: slow, direct cos/sin per term).
+  Interval at(double theta2, double theta3) const;
+
+ private:
+  void add_term(Wave k, const Interval& a, const Interval& b);
+  void normalise();
+  std::vector<Term> terms_;
+};
+
+}  // namespace thom
