@@ -1,6 +1,7 @@
 # thom_core: the mathematics. No MPI, no HDF5, no I/O.
 add_library(thom_core STATIC
   arith/decimal.cpp
+  arith/param_form.cpp
   arith/root_trig.cpp
   arith/trig.cpp
   trig/harmonics.cpp
@@ -18,7 +19,11 @@ add_library(thom_core STATIC
   search/internal_motion.cpp
   search/joint_domain.cpp
   search/node_search.cpp
+  search/pair_search.cpp
+  search/pair_test.cpp
+  search/singular_cover.cpp
   search/resolve.cpp
+  search/sweep.cpp
 )
 target_include_directories(thom_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(thom_core PUBLIC Eigen3::Eigen Boost::headers)

@@ -14,8 +14,22 @@ namespace thom {
 
 namespace ivl = boost::numeric::interval_lib;
 
+/// Boost's rounding control for double, minus the volatile store it does after every
+/// operation: that store exists to drop x87 excess precision, and x86-64 computes doubles
+/// in SSE registers, which have none. -frounding-math keeps the compiler from folding or
+/// reordering across the dynamic rounding mode (e.g. −((−a)·b) into a·b).
+struct SseRoundingControl : ivl::rounding_control<double> {
+  static double force_rounding(double r) { return r; }
+  template <class T>
+  static double to_int(const T& r) { return ivl::rounding_control<double>::to_int(r); }
+};
+static_assert(sizeof(double) == 8 && std::numeric_limits<double>::is_iec559);
+#if !defined(__x86_64__) && !defined(__aarch64__)
+#error "thom's interval rounding assumes a platform without excess precision"
+#endif
+
 using Interval = boost::numeric::interval<
-    double, ivl::policies<ivl::save_state_nothing<ivl::rounded_arith_opp<double>>,
+    double, ivl::policies<ivl::save_state_nothing<ivl::rounded_arith_opp<double, SseRoundingControl>>,
                           ivl::checking_base<double>>>;
 
 inline double lo(const Interval& x) { return x.lower(); }

@@ -4,6 +4,8 @@
 
 #include <array>
 
+#include <memory>
+
 #include "model/parameters.hpp"
 #include "trig/trig_poly.hpp"
 
@@ -16,6 +18,8 @@ class KinematicMap {
   explicit KinematicMap(const Parameters& p);
 
   const Parameters& parameters() const { return params_; }
+  /// The parameter box as the polynomials' coefficients see it.
+  const ParamBox& param_box() const { return *box_; }
 
   /// Tip position P(θ) with θ1 = 0.
   const TrigVec3& tip() const { return tip_; }
@@ -42,6 +46,7 @@ class KinematicMap {
 
  private:
   Parameters params_;
+  std::shared_ptr<const ParamBox> box_;
   TrigVec3 tip_;
   std::array<TrigPoly, 2> f_;
   std::array<std::array<TrigPoly, 2>, 2> df_;

@@ -1,17 +1,23 @@
 #include "search/ball_domain.hpp"
 
 #include "arith/constants.hpp"
+#include "search/pair_search.hpp"
 
 namespace thom {
 
 Box<4> BallDomain::box() {
   UpwardRounding up;
   const double p = hi(pi_interval()) + kMargin;
-  const double rmax = hi(sqr(Interval(max_difference())) * Interval(0.5));
-  return Box<4>(Interval(-p, p), Interval(-p, p), Interval(kRMin, rmax),
+  return Box<4>(Interval(-p, p), Interval(-p, p), Interval(kRMin, max_r()),
                 Interval(-kMargin, p));
 }
 
 double BallDomain::max_difference() { return 3.1415926535897936 + kMargin; }
+
+// |x+ − x−|² = 4r and max-norm ≤ δ ⇒ r ≤ δ²/2.
+double BallDomain::max_r() {
+  const double d = kNearPairs + 0.05;
+  return 0.5 * d * d;
+}
 
 }  // namespace thom

@@ -1,7 +1,7 @@
-// The 4-D domain of the ball system that parameterises unordered pairs of the torus:
-// m ∈ [−π, π]², φ ∈ [0, π], r ∈ [−r0, π²/2] with x+ − x− = 2√r·u ∈ [−π, π]² (ALGORITHM.md
-// §3), every side widened by a margin so that roots on a seam are interior to some box;
-// roots found twice across a seam are merged afterwards.
+// The 4-D domain of the ball system that parameterises unordered pairs of the torus
+// near the diagonal: m ∈ [−π, π]², φ ∈ [0, π], r ∈ [−r0, r_near] (ALGORITHM.md §3; the
+// pairs farther apart are searched by PairProblem). Every side is widened by a margin so
+// that roots on a seam are interior to some box; roots found twice are merged afterwards.
 #pragma once
 
 #include "arith/box.hpp"
@@ -15,6 +15,8 @@ struct BallDomain {
   static Box<4> box();
   /// Largest |x+ − x−| component kept: π + margin.
   static double max_difference();
+  /// Largest r: every pair within kNearPairs (max norm) on the torus, with a margin.
+  static double max_r();
 };
 
 }  // namespace thom

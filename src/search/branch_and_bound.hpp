@@ -26,6 +26,12 @@ class BranchAndBound {
   bool done() const { return stack_.empty(); }
   std::size_t pending() const { return stack_.size(); }
   const SearchStats& stats() const { return stats_; }
+  /// Returns the counters so far and starts them again from zero.
+  SearchStats take_stats() {
+    const SearchStats s = stats_;
+    stats_ = SearchStats();
+    return s;
+  }
 
   /// Processes at most `budget` boxes (depth first); returns how many it processed.
   std::size_t run(std::size_t budget = std::numeric_limits<std::size_t>::max()) {

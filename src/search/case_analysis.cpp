@@ -37,6 +37,8 @@ CaseAnalysis::CaseAnalysis(const Parameters& params, const SearchSettings& setti
       cusp_(map_),
       ball_(map_),
       readings_(map_),
+      pair_(readings_),
+      cover_(readings_, settings.cover_depth),
       im_(internal_motion_of(map_, settings)),
       domain_(settings.theta2, settings.theta3, im_.bands) {}
 
@@ -62,6 +64,13 @@ std::vector<WorkItem> CaseAnalysis::initial_items(std::int32_t cell, std::uint64
                                       settings_.node_split_r, settings_.node_split_phi},
                   boxes);
     for (const FlatBox& b : boxes) add(SearchKind::Node, b);
+    boxes.clear();
+    const Box<2> j = domain_.box();
+    const int n = settings_.pair_split;
+    split_grid<4>(Box<4>(j(0), j(1), j(0), j(1)), {n, n, n, n}, boxes);
+    // Unordered pairs: items entirely with θ2(a) > θ2(b) hold nothing to search.
+    for (const FlatBox& b : boxes)
+      if (!(b[0] > b[5])) add(SearchKind::Pair, b);
   }
   return items;
 }
@@ -80,20 +89,34 @@ struct ItemRunner::Cusp {
       : problem(a.cusp_system(), a.domain(), a.settings()), bb(problem) {}
 };
 
+struct ItemRunner::Pair {
+  PairProblem problem;
+  BranchAndBound<PairProblem> bb;
+  explicit Pair(const CaseAnalysis& a)
+      : problem(a.pair_system(), a.readings(), a.singular_cover(), a.domain(), a.settings()), bb(problem) {}
+};
+
 struct ItemRunner::Node {
   NodeProblem problem;
   BranchAndBound<NodeProblem> bb;
   explicit Node(const CaseAnalysis& a)
-      : problem(a.ball_system(), a.readings(), a.domain(), a.settings()), bb(problem) {}
+      : problem(a.ball_system(), a.readings(), a.singular_cover(), a.domain(), a.settings()), bb(problem) {}
 };
 
 ItemRunner::ItemRunner(const CaseAnalysis& analysis, const WorkItem& item) : item_(item) {
-  if (item.kind == SearchKind::Cusp) {
-    cusp_ = std::make_unique<Cusp>(analysis);
-    for (const FlatBox& b : item.boxes) cusp_->bb.push(unflatten<2>(b));
-  } else {
-    node_ = std::make_unique<Node>(analysis);
-    for (const FlatBox& b : item.boxes) node_->bb.push(unflatten<4>(b));
+  switch (item.kind) {
+    case SearchKind::Cusp:
+      cusp_ = std::make_unique<Cusp>(analysis);
+      for (const FlatBox& b : item.boxes) cusp_->bb.push(unflatten<2>(b));
+      break;
+    case SearchKind::Node:
+      node_ = std::make_unique<Node>(analysis);
+      for (const FlatBox& b : item.boxes) node_->bb.push(unflatten<4>(b));
+      break;
+    case SearchKind::Pair:
+      pair_ = std::make_unique<Pair>(analysis);
+      for (const FlatBox& b : item.boxes) pair_->bb.push(unflatten<4>(b));
+      break;
   }
 }
 
@@ -104,20 +127,40 @@ bool ItemRunner::step(std::size_t budget) {
   {
     UpwardRounding up;
     if (cusp_) cusp_->bb.run(budget);
-    else node_->bb.run(budget);
+    else if (node_) node_->bb.run(budget);
+    else pair_->bb.run(budget);
   }
   seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return pending() == 0;
 }
 
-std::size_t ItemRunner::pending() const { return cusp_ ? cusp_->bb.pending() : node_->bb.pending(); }
+SearchStats ItemRunner::stats() const {
+  return cusp_ ? cusp_->bb.stats() : node_ ? node_->bb.stats() : pair_->bb.stats();
+}
+
+std::size_t ItemRunner::pending() const {
+  return cusp_ ? cusp_->bb.pending() : node_ ? node_->bb.pending() : pair_->bb.pending();
+}
 
 std::vector<FlatBox> ItemRunner::donate(std::size_t count) {
   std::vector<FlatBox> out;
   if (cusp_)
     for (const Box<2>& b : cusp_->bb.take_bottom(count)) out.push_back(flatten<2>(b));
-  else
+  else if (node_)
     for (const Box<4>& b : node_->bb.take_bottom(count)) out.push_back(flatten<4>(b));
+  else
+    for (const Box<4>& b : pair_->bb.take_bottom(count)) out.push_back(flatten<4>(b));
+  return out;
+}
+
+std::vector<FlatBox> ItemRunner::pending_boxes() const {
+  std::vector<FlatBox> out;
+  if (cusp_)
+    for (const Box<2>& b : cusp_->bb.pending_boxes()) out.push_back(flatten<2>(b));
+  else if (node_)
+    for (const Box<4>& b : node_->bb.pending_boxes()) out.push_back(flatten<4>(b));
+  else
+    for (const Box<4>& b : pair_->bb.pending_boxes()) out.push_back(flatten<4>(b));
   return out;
 }
 
@@ -131,10 +174,33 @@ ItemResult ItemRunner::result() const {
     r.cusps = cusp_->problem.cusps;
     r.cusp_undecided = cusp_->problem.undecided;
     r.stats = cusp_->bb.stats();
-  } else {
+  } else if (node_) {
     r.ball_roots = node_->problem.roots;
     r.node_undecided = node_->problem.undecided;
     r.stats = node_->bb.stats();
+  } else {
+    r.pair_roots = pair_->problem.roots;
+    r.pair_undecided = pair_->problem.undecided;
+    r.stats = pair_->bb.stats();
+  }
+  return r;
+}
+
+ItemResult ItemRunner::take_result() {
+  ItemResult r = result();
+  seconds_ = 0.0;
+  if (cusp_) {
+    cusp_->problem.cusps.clear();
+    cusp_->problem.undecided.clear();
+    cusp_->bb.take_stats();
+  } else if (node_) {
+    node_->problem.roots.clear();
+    node_->problem.undecided.clear();
+    node_->bb.take_stats();
+  } else {
+    pair_->problem.roots.clear();
+    pair_->problem.undecided.clear();
+    pair_->bb.take_stats();
   }
   return r;
 }

@@ -12,11 +12,14 @@
 #include "search/internal_motion.hpp"
 #include "search/joint_domain.hpp"
 #include "search/node_search.hpp"
+#include "search/pair_search.hpp"
 #include "search/settings.hpp"
+#include "search/singular_cover.hpp"
 #include "search/work.hpp"
 #include "systems/ball_system.hpp"
 #include "systems/cusp_system.hpp"
 #include "systems/map_readings.hpp"
+#include "systems/pair_system.hpp"
 
 namespace thom {
 
@@ -30,6 +33,8 @@ class CaseAnalysis {
   const CuspSystem& cusp_system() const { return cusp_; }
   const BallSystem& ball_system() const { return ball_; }
   const MapReadings& readings() const { return readings_; }
+  const PairSystem& pair_system() const { return pair_; }
+  const SingularCover& singular_cover() const { return cover_; }
   const JointDomain& domain() const { return domain_; }
   const InternalMotion& internal_motion() const { return im_; }
 
@@ -45,6 +50,8 @@ class CaseAnalysis {
   CuspSystem cusp_;
   BallSystem ball_;
   MapReadings readings_;
+  PairSystem pair_;
+  SingularCover cover_;
   InternalMotion im_;
   JointDomain domain_;
 };
@@ -59,17 +66,26 @@ class ItemRunner {
   /// Processes up to `budget` boxes; true when the item is finished.
   bool step(std::size_t budget);
   std::size_t pending() const;
+  /// Counters so far.
+  SearchStats stats() const;
   /// Takes up to `count` pending boxes off the bottom of the stack.
   std::vector<FlatBox> donate(std::size_t count);
+  /// The boxes still to be searched, bottom of the stack first.
+  std::vector<FlatBox> pending_boxes() const;
   /// Everything concluded so far.
   ItemResult result() const;
+  /// Everything concluded so far, which the runner then forgets (after a donation the
+  /// conclusions so far are reported and the rest continues as a new item).
+  ItemResult take_result();
 
  private:
   struct Cusp;
   struct Node;
+  struct Pair;
   const WorkItem item_;
   std::unique_ptr<Cusp> cusp_;
   std::unique_ptr<Node> node_;
+  std::unique_ptr<Pair> pair_;
   double seconds_ = 0.0;
 };
 

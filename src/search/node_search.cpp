@@ -2,12 +2,13 @@
 
 #include "search/ball_domain.hpp"
 #include "search/cusp_search.hpp"
+#include "search/pair_test.hpp"
 
 namespace thom {
 
-NodeProblem::NodeProblem(const BallSystem& ball, const MapReadings& map, const JointDomain& domain,
-                         const SearchSettings& settings)
-    : ball_(ball), map_(map), domain_(domain), settings_(settings), limit_(BallDomain::box()) {}
+NodeProblem::NodeProblem(const BallSystem& ball, const MapReadings& map, const SingularCover& cover,
+                         const JointDomain& domain, const SearchSettings& settings)
+    : ball_(ball), map_(map), cover_(cover), domain_(domain), settings_(settings), limit_(BallDomain::box()) {}
 
 bool NodeProblem::excluded_by_pair(const Box<4>& x) const {
   Box<2> plus, minus;
@@ -20,13 +21,7 @@ bool NodeProblem::excluded_by_pair(const Box<4>& x) const {
     return true;
   if (domain_.locate_band(plus) == Where::Inside || domain_.locate_band(minus) == Where::Inside)
     return true;
-  Interval sp, sm;
-  IVector<2> fp, fm;
-  map_.sigma_and_image(plus, sp, fp);
-  if (!contains_zero(sp)) return true;
-  map_.sigma_and_image(minus, sm, fm);
-  if (!contains_zero(sm)) return true;
-  return !overlaps(fp(0), fm(0)) || !overlaps(fp(1), fm(1));
+  return pair_excluded(cover_, map_, plus, minus);
 }
 
 void NodeProblem::process(const Box<4>& x, std::vector<Box<4>>& children, SearchStats& stats) {

@@ -7,6 +7,7 @@
 
 #include "search/joint_domain.hpp"
 #include "search/records.hpp"
+#include "search/singular_cover.hpp"
 #include "search/settings.hpp"
 #include "search/stats.hpp"
 #include "systems/ball_system.hpp"
@@ -18,8 +19,8 @@ class NodeProblem {
  public:
   using BoxType = Box<4>;
 
-  NodeProblem(const BallSystem& ball, const MapReadings& map, const JointDomain& domain,
-              const SearchSettings& settings);
+  NodeProblem(const BallSystem& ball, const MapReadings& map, const SingularCover& cover,
+              const JointDomain& domain, const SearchSettings& settings);
 
   void process(const Box<4>& x, std::vector<Box<4>>& children, SearchStats& stats);
 
@@ -32,6 +33,7 @@ class NodeProblem {
 
   const BallSystem& ball_;
   const MapReadings& map_;
+  const SingularCover& cover_;
   const JointDomain& domain_;
   const SearchSettings& settings_;
   Box<4> limit_;

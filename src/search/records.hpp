@@ -29,7 +29,9 @@ struct NodeRecord {
   Box<2> first;
   Box<2> second;
   Box<2> workspace;
-  Box<4> ball;  // the tight ball box it was certified from
+  Box<4> ball;  // the tight box it was proved in: ball coordinates (m2, m3, r, φ), or
+                // pair coordinates (θ2, θ3 of both points) when proved_by_pair
+  bool proved_by_pair = false;  // far from the diagonal, by system (3)
 };
 
 enum class Undecided : int {

@@ -5,23 +5,26 @@
 
 #include "arith/constants.hpp"
 #include "arith/trig.hpp"
+#include "search/ball_domain.hpp"
 #include "systems/pair_system.hpp"
 
 namespace thom {
 
 void CaseCollector::add(const ItemResult& r) {
   if (r.kind == SearchKind::Cusp) {
-    cusps_.insert(cusps_.end(), r.cusps.begin(), r.cusps.end());
-    cusp_undecided_.insert(cusp_undecided_.end(), r.cusp_undecided.begin(), r.cusp_undecided.end());
-    cusp_stats_ += r.stats;
-    cusp_seconds_ += r.seconds;
-    ++cusp_items_;
+    cusps.insert(cusps.end(), r.cusps.begin(), r.cusps.end());
+    cusp_undecided.insert(cusp_undecided.end(), r.cusp_undecided.begin(), r.cusp_undecided.end());
+    cusp_stats += r.stats;
+    cusp_seconds += r.seconds;
+    ++cusp_items;
   } else {
-    ball_roots_.insert(ball_roots_.end(), r.ball_roots.begin(), r.ball_roots.end());
-    node_undecided_.insert(node_undecided_.end(), r.node_undecided.begin(), r.node_undecided.end());
-    node_stats_ += r.stats;
-    node_seconds_ += r.seconds;
-    ++node_items_;
+    ball_roots.insert(ball_roots.end(), r.ball_roots.begin(), r.ball_roots.end());
+    pair_roots.insert(pair_roots.end(), r.pair_roots.begin(), r.pair_roots.end());
+    node_undecided.insert(node_undecided.end(), r.node_undecided.begin(), r.node_undecided.end());
+    pair_undecided.insert(pair_undecided.end(), r.pair_undecided.begin(), r.pair_undecided.end());
+    node_stats += r.stats;
+    node_seconds += r.seconds;
+    ++node_items;
   }
 }
 
@@ -57,14 +60,24 @@ bool kernel_angle_in(const Interval& phi, const IVector<2>& w) {
          (certainly_negative(ga) && certainly_positive(gb));
 }
 
-// A ball root with r ∋ 0 is the cusp c when c (in some lift) lies in its m-range and
-// the kernel direction at c in its φ-range: then (c, 0, φ_c) is a root in the uniqueness
-// box, so it is the only one, and has r = 0.
-bool is_cusp_root(const BallRoot& b, const CuspRecord& c, const CuspSystem& sys) {
+// A ball root with r ∋ 0 is the cusp c when c (in some lift) lies in the m-range of a box
+// proved to hold a unique root and the kernel direction at c lies in its φ-range: then
+// (c, 0, φ_c) is that root, so it has r = 0. For a parameter box the cusp moves; when its
+// box sticks out of the ball root's uniqueness box, uniqueness is proved on their hull.
+bool is_cusp_root(const BallRoot& b, const CuspRecord& c, const CaseAnalysis& a) {
   const Box<2> m(b.unique(kM2), b.unique(kM3));
   const Box<2> t = align(c.tight, m);
-  if (!box_subset<2>(t, m)) return false;
-  return kernel_angle_in(b.unique(kPhi), sys.read(t).w);
+  if (!box_overlaps<2>(t, m)) return false;
+  const IVector<2> w = a.cusp_system().read(t).w;
+  if (box_subset<2>(t, m) && kernel_angle_in(b.unique(kPhi), w)) return true;
+  // The kernel direction moves with the cusp too: widen φ as well, then prove.
+  Box<4> grown = b.unique, u;
+  grown(kM2) = hull(grown(kM2), t(0));
+  grown(kM3) = hull(grown(kM3), t(1));
+  grown(kPhi) = grown(kPhi) + symmetric(3.0 * width(grown(kPhi)));
+  if (!prove_by_inflation<4>(a.ball_system(), grown, BallDomain::box(), a.settings().newton, u))
+    return false;
+  return box_subset<2>(t, Box<2>(u(kM2), u(kM3))) && contains_zero(u(kR)) && kernel_angle_in(u(kPhi), w);
 }
 
 bool same_node(const NodeRecord& a, const NodeRecord& b, const MapReadings& map) {
@@ -126,25 +139,51 @@ CaseReport CaseCollector::resolve(const CaseAnalysis& analysis) const {
   const SearchSettings& s = analysis.settings();
   rep.cusps_searched = s.search_cusps;
   rep.nodes_searched = s.search_nodes;
-  rep.cusp_stats = cusp_stats_;
-  rep.node_stats = node_stats_;
-  rep.cusp_seconds = cusp_seconds_;
-  rep.node_seconds = node_seconds_;
-  rep.cusp_undecided = cusp_undecided_;
-  rep.node_undecided = node_undecided_;
-  rep.cusps = merge_cusps(cusps_, rep.cusp_undecided);
+  rep.cusp_stats = cusp_stats;
+  rep.node_stats = node_stats;
+  rep.cusp_seconds = cusp_seconds;
+  rep.node_seconds = node_seconds;
+  rep.cusp_undecided = cusp_undecided;
+  rep.node_undecided = node_undecided;
+  rep.pair_undecided = pair_undecided;
+  rep.cusps = merge_cusps(cusps, rep.cusp_undecided);
 
   const JointDomain& dom = analysis.domain();
-  std::vector<BallRoot> roots = ball_roots_;
+  std::vector<BallRoot> roots = ball_roots;
   std::sort(roots.begin(), roots.end(),
             [](const BallRoot& a, const BallRoot& b) { return box_less<4>(a.tight, b.tight); });
   std::vector<int> cusp_hits(rep.cusps.size(), 0);
   std::vector<NodeRecord> candidates;
+  // A certified pair of distinct singular points with one image: a node if both points
+  // are in J and outside the bands.
+  auto consider = [&](Box<2> plus, Box<2> minus, const Box<4>& proof, bool by_pair) {
+    plus = JointDomain::reduce(plus);
+    minus = JointDomain::reduce(minus);
+    const Where wp = dom.locate(plus), wm = dom.locate(minus);
+    if (wp == Where::Outside || wm == Where::Outside) return;
+    const Where bp = dom.locate_band(plus), bm = dom.locate_band(minus);
+    if (bp == Where::Inside || bm == Where::Inside) return;
+    if (wp != Where::Inside || wm != Where::Inside || bp != Where::Outside || bm != Where::Outside) {
+      (by_pair ? rep.pair_undecided : rep.node_undecided).push_back({proof, Undecided::Boundary});
+      return;
+    }
+    NodeRecord n;
+    const bool plus_first = mid(plus(0)) < mid(minus(0)) ||
+                            (mid(plus(0)) == mid(minus(0)) && mid(plus(1)) < mid(minus(1)));
+    n.first = plus_first ? plus : minus;
+    n.second = plus_first ? minus : plus;
+    n.ball = proof;
+    n.proved_by_pair = by_pair;
+    const auto ra = analysis.readings().read(n.first), rb = analysis.readings().read(n.second);
+    for (int i = 0; i < 2; ++i)
+      if (!intersect(ra.f(i), rb.f(i), n.workspace(i))) n.workspace(i) = hull(ra.f(i), rb.f(i));
+    candidates.push_back(n);
+  };
   for (const BallRoot& b : roots) {
     if (contains_zero(b.tight(kR))) {
       bool matched = false;
       for (std::size_t i = 0; i < rep.cusps.size() && !matched; ++i)
-        if (is_cusp_root(b, rep.cusps[i], analysis.cusp_system())) {
+        if (is_cusp_root(b, rep.cusps[i], analysis)) {
           matched = true;
           ++cusp_hits[i];
         }
@@ -154,29 +193,15 @@ CaseReport CaseCollector::resolve(const CaseAnalysis& analysis) const {
       rep.node_undecided.push_back({b.tight, Undecided::Degenerate});
       continue;
     }
-    NodeRecord n;
     Box<2> plus, minus;
     pair_points(b.tight, plus, minus);
-    plus = JointDomain::reduce(plus);
-    minus = JointDomain::reduce(minus);
-    const Where wp = dom.locate(plus), wm = dom.locate(minus);
-    if (wp == Where::Outside || wm == Where::Outside) continue;
-    const Where bp = dom.locate_band(plus), bm = dom.locate_band(minus);
-    if (bp == Where::Inside || bm == Where::Inside) continue;
-    if (wp != Where::Inside || wm != Where::Inside || bp != Where::Outside || bm != Where::Outside) {
-      rep.node_undecided.push_back({b.tight, Undecided::Boundary});
-      continue;
-    }
-    const bool plus_first = mid(plus(0)) < mid(minus(0)) ||
-                            (mid(plus(0)) == mid(minus(0)) && mid(plus(1)) < mid(minus(1)));
-    n.first = plus_first ? plus : minus;
-    n.second = plus_first ? minus : plus;
-    n.ball = b.tight;
-    const auto ra = analysis.readings().read(n.first), rb = analysis.readings().read(n.second);
-    for (int i = 0; i < 2; ++i)
-      if (!intersect(ra.f(i), rb.f(i), n.workspace(i))) n.workspace(i) = hull(ra.f(i), rb.f(i));
-    candidates.push_back(n);
+    consider(plus, minus, b.tight, false);
   }
+  std::vector<BallRoot> pairs = pair_roots;
+  std::sort(pairs.begin(), pairs.end(),
+            [](const BallRoot& a, const BallRoot& b) { return box_less<4>(a.tight, b.tight); });
+  for (const BallRoot& p : pairs)
+    consider(Box<2>(p.tight(0), p.tight(1)), Box<2>(p.tight(2), p.tight(3)), p.tight, true);
   for (const int h : cusp_hits) rep.ball_roots_at_cusps += h > 0 ? 1 : 0;
   if (s.search_nodes)
     for (const int h : cusp_hits) rep.cusps_without_ball_root += h == 0 ? 1 : 0;
@@ -190,7 +215,7 @@ CaseReport CaseCollector::resolve(const CaseAnalysis& analysis) const {
       if (!might_be_same_node(n, k)) continue;
       merged = true;
       if (!same_node(n, k, analysis.readings()))
-        rep.node_undecided.push_back({n.ball, Undecided::Degenerate});
+        (n.proved_by_pair ? rep.pair_undecided : rep.node_undecided).push_back({n.ball, Undecided::Degenerate});
       break;
     }
     if (!merged) rep.nodes.push_back(n);

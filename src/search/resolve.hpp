@@ -13,7 +13,8 @@ struct CaseReport {
   std::vector<CuspRecord> cusps;  // sorted by θ2, then θ3
   std::vector<NodeRecord> nodes;  // sorted by the first point
   std::vector<UndecidedBox<2>> cusp_undecided;
-  std::vector<UndecidedBox<4>> node_undecided;
+  std::vector<UndecidedBox<4>> node_undecided;  // ball coordinates (m2, m3, r, φ)
+  std::vector<UndecidedBox<4>> pair_undecided;  // pair coordinates (θ2, θ3 of both points)
   SearchStats cusp_stats, node_stats;
   double cusp_seconds = 0.0, node_seconds = 0.0;  // summed over items
   int ball_roots_at_cusps = 0;    // ball roots at r = 0 matched with a cusp
@@ -22,26 +23,26 @@ struct CaseReport {
 
   /// Counts hold for every parameter of the box: nothing left undecided.
   bool cusps_proved() const { return cusps_searched && cusp_undecided.empty(); }
-  bool nodes_proved() const { return nodes_searched && node_undecided.empty(); }
+  bool nodes_proved() const {
+    return nodes_searched && node_undecided.empty() && pair_undecided.empty();
+  }
 };
 
-/// Collects item results of one case as they arrive.
-class CaseCollector {
- public:
+/// The raw results of one case's items as they arrive (plain data, so a checkpoint can
+/// store it and a resumed run continue from it).
+struct CaseCollector {
+  std::vector<CuspRecord> cusps;
+  std::vector<UndecidedBox<2>> cusp_undecided;
+  std::vector<BallRoot> ball_roots;
+  std::vector<BallRoot> pair_roots;
+  std::vector<UndecidedBox<4>> node_undecided;
+  std::vector<UndecidedBox<4>> pair_undecided;
+  SearchStats cusp_stats, node_stats;
+  double cusp_seconds = 0.0, node_seconds = 0.0;
+  std::uint64_t cusp_items = 0, node_items = 0;  // items completed
+
   void add(const ItemResult& r);
   CaseReport resolve(const CaseAnalysis& analysis) const;
-
-  const std::vector<CuspRecord>& raw_cusps() const { return cusps_; }
-  std::size_t items_done(SearchKind k) const { return k == SearchKind::Cusp ? cusp_items_ : node_items_; }
-
- private:
-  std::vector<CuspRecord> cusps_;
-  std::vector<UndecidedBox<2>> cusp_undecided_;
-  std::vector<BallRoot> ball_roots_;
-  std::vector<UndecidedBox<4>> node_undecided_;
-  SearchStats cusp_stats_, node_stats_;
-  double cusp_seconds_ = 0.0, node_seconds_ = 0.0;
-  std::size_t cusp_items_ = 0, node_items_ = 0;
 };
 
 /// Cusps certified twice merged into one (same root: one tight box inside the other's

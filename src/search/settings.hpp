@@ -15,8 +15,10 @@ struct SearchSettings {
   NewtonOperator newton = NewtonOperator::HansenSengupta;
   int cusp_split = 4;             // work items per axis of each cusp domain box
   int node_split_m = 8;           // work items per m axis of the ball domain
-  int node_split_r = 2;
+  int node_split_r = 1;
   int node_split_phi = 2;
+  int pair_split = 4;
+  int cover_depth = 9;            // singular-set covering with leaves of side 2π/2^depth             // work items per axis of the far-pair domain J × J
   bool search_cusps = true;
   bool search_nodes = true;
 

@@ -11,7 +11,9 @@
 
 namespace thom {
 
-enum class SearchKind : int { Cusp = 0, Node = 1 };
+/// Cusp: joint boxes, cusp system. Node: ball boxes near the diagonal, ball system.
+/// Pair: pairs of joint boxes far from the diagonal, system (3).
+enum class SearchKind : int { Cusp = 0, Node = 1, Pair = 2 };
 
 /// A box of up to 4 dimensions as (lo, hi) pairs.
 using FlatBox = std::array<double, 8>;
@@ -43,7 +45,9 @@ struct ItemResult {
   std::vector<CuspRecord> cusps;
   std::vector<UndecidedBox<2>> cusp_undecided;
   std::vector<BallRoot> ball_roots;
-  std::vector<UndecidedBox<4>> node_undecided;
+  std::vector<BallRoot> pair_roots;            // (a, b) boxes of system (3)
+  std::vector<UndecidedBox<4>> node_undecided;  // ball boxes (m2, m3, r, φ)
+  std::vector<UndecidedBox<4>> pair_undecided;  // pair boxes (θ2, θ3 of a, of b)
   SearchStats stats;
   double seconds = 0.0;
 };

@@ -74,44 +74,55 @@ void BallSystem::evaluate(const Box<4>& box, IVector<4>* value, IMatrix<4>* jac)
   const Interval zero(0.0);
   IVector<4> val = IVector<4>::Constant(zero);
   IMatrix<4> J = IMatrix<4>::Constant(zero);
-  // Rows: Δf1, Δf2 from polynomials 0, 1; Σσ, Δσ from polynomial 2.
+  // Rows: Δf1, Δf2 from polynomials 0, 1; Σσ, Δσ from polynomial 2. Each polynomial's
+  // sums are taken layer by layer (see TrigBundle) and weighted by the layer's factor.
   for (int g = 0; g < 3; ++g) {
-    Interval sum_s(0.0), sum_d(0.0);                 // Σg, Δg
-    Interval ds_m2(0.0), ds_m3(0.0), ds_r(0.0), ds_p(0.0);  // ∂Σg
-    Interval dd_m2(0.0), dd_m3(0.0), dd_r(0.0), dd_p(0.0);  // ∂Δg
-    for (const TrigBundle::Entry& en : bundle_.entries(g)) {
-      const Wave& k = set.waves()[en.wave];
-      const UnitPair& w = h.at[en.wave];
-      const Interval P = en.a * w.c + en.b * w.s;  // a cos(k·m) + b sin(k·m)
-      if (k.is_zero()) {
-        sum_s += P;
-        continue;
+    Interval sum_s(0.0), sum_d(0.0);                          // Σg, Δg
+    Interval ds[4] = {zero, zero, zero, zero}, dd[4] = {zero, zero, zero, zero};  // ∂Σg, ∂Δg
+    for (const TrigBundle::Layer& layer : bundle_.layers(g)) {
+      Interval ls(0.0), ld(0.0);
+      Interval lds[4] = {zero, zero, zero, zero}, ldd[4] = {zero, zero, zero, zero};
+      for (const TrigBundle::Entry& en : layer.entries) {
+        const Wave& k = set.waves()[en.wave];
+        const UnitPair& w = h.at[en.wave];
+        const Interval P = en.a * w.c + en.b * w.s;  // a cos(k·m) + b sin(k·m)
+        if (k.is_zero()) {
+          ls += P;
+          continue;
+        }
+        const Interval Q = en.b * w.c - en.a * w.s;  // its derivative along k
+        const WaveFactors& f = wf[en.wave];
+        ls += P * f.C;
+        ld += Q * f.sS;
+        if (jac) {
+          const Interval QC = Q * f.C, PsS = P * f.sS;
+          const Interval k2(static_cast<double>(k.k2)), k3(static_cast<double>(k.k3));
+          lds[kM2] += k2 * QC;
+          lds[kM3] += k3 * QC;
+          ldd[kM2] -= k2 * PsS;
+          ldd[kM3] -= k3 * PsS;
+          lds[kR] += P * f.s2S;
+          ldd[kR] += Q * f.s3dS;
+          lds[kPhi] += P * f.rsspS;
+          ldd[kPhi] += Q * f.spC;
+        }
       }
-      const Interval Q = en.b * w.c - en.a * w.s;  // its derivative along k
-      const WaveFactors& f = wf[en.wave];
-      sum_s += P * f.C;
-      sum_d += Q * f.sS;
-      if (jac) {
-        const Interval QC = Q * f.C, PsS = P * f.sS;
-        const Interval k2(static_cast<double>(k.k2)), k3(static_cast<double>(k.k3));
-        ds_m2 += k2 * QC;
-        ds_m3 += k3 * QC;
-        dd_m2 -= k2 * PsS;
-        dd_m3 -= k3 * PsS;
-        ds_r += P * f.s2S;
-        dd_r += Q * f.s3dS;
-        ds_p += P * f.rsspS;
-        dd_p += Q * f.spC;
-      }
+      sum_s += layer.factor * ls;
+      sum_d += layer.factor * ld;
+      if (jac)
+        for (int v = 0; v < 4; ++v) {
+          ds[v] += layer.factor * lds[v];
+          dd[v] += layer.factor * ldd[v];
+        }
     }
     if (g < 2) {
       val(g) = sum_d;
-      J.row(g) << dd_m2, dd_m3, dd_r, dd_p;
+      J.row(g) << dd[0], dd[1], dd[2], dd[3];
     } else {
       val(2) = sum_s;
       val(3) = sum_d;
-      J.row(2) << ds_m2, ds_m3, ds_r, ds_p;
-      J.row(3) << dd_m2, dd_m3, dd_r, dd_p;
+      J.row(2) << ds[0], ds[1], ds[2], ds[3];
+      J.row(3) << dd[0], dd[1], dd[2], dd[3];
     }
   }
   if (value) *value = val;

@@ -1,5 +1,13 @@
 // Several trigonometric polynomials compiled over one wave set, so that a box costs one
-// harmonic table however many polynomials are read from it.
+// harmonic table however many polynomials are read from it. Each polynomial is stored in
+// layers by parameter: value = S_0 + Σ_i δ_i S_i + S_e, every S a sum over the waves with
+// interval coefficients (one layer only for a point manipulator).
+//
+// Compiling also folds negligible terms: harmonics that cancel exactly in the algebra
+// survive outward rounding as coefficients like [−1e-16, 1e-16]; such a term is bounded
+// by |a| + |b| everywhere, so it becomes part of a constant error and its wave is not
+// evaluated. This makes the compiled polynomial an enclosure of the exact one (its
+// derivatives must be taken before compiling, which is how thom builds every system).
 #pragma once
 
 #include <vector>
@@ -17,20 +25,24 @@ class TrigBundle {
     Interval a;  // coefficient of cos
     Interval b;  // coefficient of sin
   };
+  struct Layer {
+    Interval factor;  // 1, or the deviation range δ_i of parameter i
+    std::vector<Entry> entries;
+  };
 
   TrigBundle() = default;
   explicit TrigBundle(const std::vector<TrigPoly>& polys);
 
-  int size() const { return static_cast<int>(entries_.size()); }
+  int size() const { return static_cast<int>(layers_.size()); }
   const WaveSet& waves() const { return waves_; }
-  const std::vector<Entry>& entries(int poly) const { return entries_[poly]; }
+  const std::vector<Layer>& layers(int poly) const { return layers_[poly]; }
 
   /// Value of polynomial `poly` from a harmonic table of waves().
   Interval value(int poly, const Harmonics& h) const;
 
  private:
   WaveSet waves_;
-  std::vector<std::vector<Entry>> entries_;
+  std::vector<std::vector<Layer>> layers_;
 };
 
 }  // namespace thom

@@ -1,12 +1,14 @@
 // Trigonometric polynomials in θ = (θ2, θ3):  Σ_k a_k cos(k·θ) + b_k sin(k·θ),
-// with interval coefficients (so one polynomial stands for every manipulator of a
-// parameter box). Sums, products and derivatives are exact up to the outward rounding
-// of the coefficients; nothing is approximated by finite differences.
+// whose coefficients depend on the manipulator parameters (ParamForm: first order plus
+// a rigorous remainder), so one polynomial stands for every manipulator of a parameter
+// box. Sums, products and derivatives are exact up to outward rounding; nothing is
+// approximated by finite differences.
 #pragma once
 
+#include <memory>
 #include <vector>
 
-#include "arith/interval.hpp"
+#include "arith/param_form.hpp"
 #include "trig/wave.hpp"
 
 namespace thom {
@@ -14,15 +16,16 @@ namespace thom {
 class TrigPoly {
  public:
   struct Term {
-    Wave k;      // normalised
-    Interval a;  // coefficient of cos(k·θ)
-    Interval b;  // coefficient of sin(k·θ); zero for k = 0
+    Wave k;       // normalised
+    ParamForm a;  // coefficient of cos(k·θ)
+    ParamForm b;  // coefficient of sin(k·θ); zero for k = 0
   };
 
   TrigPoly() = default;
-  static TrigPoly constant(const Interval& c);
-  static TrigPoly cos_wave(Wave k, const Interval& coeff = Interval(1.0));
-  static TrigPoly sin_wave(Wave k, const Interval& coeff = Interval(1.0));
+  /// `box` is the parameter box the coefficients refer to (null: constant coefficients).
+  static TrigPoly constant(const ParamForm& c, std::shared_ptr<const ParamBox> box = nullptr);
+  static TrigPoly cos_wave(Wave k, const ParamForm& coeff = Interval(1.0));
+  static TrigPoly sin_wave(Wave k, const ParamForm& coeff = Interval(1.0));
   /// cos θ_var and sin θ_var (var 0 is θ2, 1 is θ3).
   static TrigPoly cos_of(int var);
   static TrigPoly sin_of(int var);
@@ -40,20 +43,23 @@ class TrigPoly {
   /// ∂/∂θ_var.
   TrigPoly derivative(int var) const;
 
-  /// Terms sorted by wave, each wave once; terms whose coefficients are exactly zero
-  /// are dropped.
+  /// Terms sorted by wave, each wave once; terms that are exactly zero are dropped.
   const std::vector<Term>& terms() const { return terms_; }
+  const ParamBox* param_box() const { return box_.get(); }
   bool is_zero() const { return terms_.empty(); }
   /// Largest |k_var| over the terms.
   int degree(int var) const;
 
-  /// The value at one point (a reference evaluation: slow, direct cos/sin per term).
+  /// Encloses the value at one point for every parameter of the box (a reference
+  /// evaluation: direct cos/sin per term).
   Interval at(double theta2, double theta3) const;
 
  private:
-  void add_term(Wave k, const Interval& a, const Interval& b);
+  void add_term(Wave k, const ParamForm& a, const ParamForm& b);
   void normalise();
+  void adopt_box(const TrigPoly& o);
   std::vector<Term> terms_;
+  std::shared_ptr<const ParamBox> box_;
 };
 
 }  // namespace thom

@@ -1,0 +1,94 @@
+#include "search/pair_search.hpp"
+
+#include <cmath>
+
+#include "arith/constants.hpp"
+#include "search/cusp_search.hpp"
+#include "search/pair_test.hpp"
+
+namespace thom {
+
+double torus_gap_sup(const Interval& d) {
+  const double two_pi = 6.283185307179586, pi_hi = hi(pi_interval());
+  if (!(width(d) < two_pi)) return pi_hi;
+  // d − 2πk for the k that centres it; the gap to 2πZ of t ∈ [−π, π] is |t|.
+  const double k = std::round(mid(d) / two_pi);
+  const Interval t = d - Interval(k) * two_pi_interval();
+  if (lo(t) <= -pi_hi || hi(t) >= pi_hi) return pi_hi;
+  return std::min(mag(t), pi_hi);
+}
+
+PairProblem::PairProblem(const PairSystem& system, const MapReadings& map, const SingularCover& cover,
+                         const JointDomain& domain, const SearchSettings& settings)
+    : sys_(system), map_(map), cover_(cover), domain_(domain), settings_(settings) {
+  const Box<2> j = domain.box();
+  limit_ = Box<4>(j(0), j(1), j(0), j(1));
+}
+
+bool PairProblem::excluded_cheaply(const Box<4>& x) const {
+  const Box<2> a(x(0), x(1)), b(x(2), x(3));
+  // Unordered pairs: keep θ2(a) ≤ θ2(b) (the pairs on θ2(a) = θ2(b) may come twice).
+  if (lo(a(0)) > hi(b(0))) return true;
+  // Entirely near the diagonal: the ball system's part.
+  if (torus_gap_sup(b(0) - a(0)) < kNearPairs && torus_gap_sup(b(1) - a(1)) < kNearPairs) return true;
+  if (domain_.locate_band(a) == Where::Inside || domain_.locate_band(b) == Where::Inside) return true;
+  return pair_excluded(cover_, map_, a, b);
+}
+
+void PairProblem::process(const Box<4>& x, std::vector<Box<4>>& children, SearchStats& stats) {
+  if (excluded_cheaply(x)) {
+    ++stats.excluded;
+    return;
+  }
+  IVector<4> v;
+  IMatrix<4> jac;
+  sys_.evaluate(x, &v, &jac);
+  if (!box_contains_zero<4>(v)) {
+    ++stats.excluded;
+    return;
+  }
+  ++stats.newton_calls;
+  const NewtonResult<4> nr = newton_step<4>(sys_, x, jac, settings_.newton);
+  switch (nr.verdict) {
+    case NewtonVerdict::Empty:
+      ++stats.excluded;
+      return;
+    case NewtonVerdict::Unique:
+      certify(nr.box, stats);
+      return;
+    case NewtonVerdict::Contracted:
+      if (max_width<4>(nr.box) < 0.5 * max_width<4>(x)) {
+        children.push_back(nr.box);
+        return;
+      }
+      break;
+    case NewtonVerdict::Stalled:
+      break;
+  }
+  const Box<4>& y = nr.box;
+  if (max_width<4>(y) < 1e-2) {
+    Box<4> u;
+    ++stats.newton_calls;
+    if (prove_by_inflation<4>(sys_, y, limit_, settings_.newton, u)) {
+      certify(u, stats);
+      return;
+    }
+  }
+  if (max_width<4>(y) < settings_.node_precision) {
+    ++stats.indeterminate;
+    undecided.push_back({y, Undecided::AtPrecision});
+    return;
+  }
+  ++stats.bisections;
+  const auto halves = bisect<4>(y, smear_direction<4>(jac, y));
+  children.push_back(halves.first);
+  children.push_back(halves.second);
+}
+
+void PairProblem::certify(const Box<4>& unique, SearchStats& stats) {
+  const Box<4> tight = tighten<4>(sys_, unique, settings_.newton);
+  ++stats.solutions;
+  roots.push_back({unique, tight});
+}
+
+}  // namespace thom

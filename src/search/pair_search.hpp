@@ -1,0 +1,48 @@
+// Branch and bound for nodes far from the diagonal, on pairs of joint boxes (a, b) with
+// system (3). There the two points are separated, the system is regular, and the tests
+// on each point (σ(a) ∋ 0, σ(b) ∋ 0, f(a) ∩ f(b) ≠ ∅) are as tight as on a single joint
+// box. Pairs closer than `near` on the torus are left to the ball system.
+#pragma once
+
+#include <vector>
+
+#include "search/joint_domain.hpp"
+#include "search/records.hpp"
+#include "search/singular_cover.hpp"
+#include "search/settings.hpp"
+#include "search/stats.hpp"
+#include "systems/pair_system.hpp"
+
+namespace thom {
+
+/// Pairs within this max-norm distance on the torus are searched in ball coordinates.
+constexpr double kNearPairs = 0.5;
+
+/// Largest distance to 2πZ of the points of d.
+double torus_gap_sup(const Interval& d);
+
+class PairProblem {
+ public:
+  using BoxType = Box<4>;  // (θ2, θ3) of a, then of b
+
+  PairProblem(const PairSystem& system, const MapReadings& map, const SingularCover& cover,
+              const JointDomain& domain, const SearchSettings& settings);
+
+  void process(const Box<4>& x, std::vector<Box<4>>& children, SearchStats& stats);
+
+  std::vector<BallRoot> roots;  // boxes in pair coordinates
+  std::vector<UndecidedBox<4>> undecided;
+
+ private:
+  bool excluded_cheaply(const Box<4>& x) const;
+  void certify(const Box<4>& unique, SearchStats& stats);
+
+  const PairSystem& sys_;
+  const MapReadings& map_;
+  const SingularCover& cover_;
+  const JointDomain& domain_;
+  const SearchSettings& settings_;
+  Box<4> limit_;
+};
+
+}  // namespace thom

@@ -1,0 +1,100 @@
+#include "search/singular_cover.hpp"
+
+#include <cmath>
+
+#include "arith/constants.hpp"
+
+namespace thom {
+
+SingularCover::SingularCover(const MapReadings& map, int depth)
+    : leaf_size_(6.283185307179586 / std::ldexp(1.0, depth)) {
+  UpwardRounding up;
+  const Interval side(-hi(pi_interval()), hi(pi_interval()));
+  root_ = build(map, Box<2>(side, side), 0, depth);
+}
+
+// Returns the node index, or −1 when σ cannot vanish on the cell.
+int SingularCover::build(const MapReadings& map, const Box<2>& cell, int level, int depth) {
+  Interval sigma;
+  IVector<2> f;
+  map.sigma_and_image(cell, sigma, f);
+  if (!contains_zero(sigma)) return -1;
+  const int me = static_cast<int>(nodes_.size());
+  nodes_.push_back({cell, f, -1});
+  if (level == depth) return me;
+  const double m0 = mid(cell(0)), m1 = mid(cell(1));
+  const Interval h0[2] = {Interval(lo(cell(0)), m0, true), Interval(m0, hi(cell(0)), true)};
+  const Interval h1[2] = {Interval(lo(cell(1)), m1, true), Interval(m1, hi(cell(1)), true)};
+  int kids[4];
+  bool any = false;
+  for (int i = 0; i < 4; ++i) {
+    kids[i] = build(map, Box<2>(h0[i / 2], h1[i % 2]), level + 1, depth);
+    any = any || kids[i] >= 0;
+  }
+  if (!any) {  // σ ∌ 0 on every child: the cell holds no singular point after all
+    nodes_.resize(me);
+    return -1;
+  }
+  // Store the children contiguously (placeholders for the pruned ones).
+  const int first = static_cast<int>(nodes_.size());
+  std::optional<Box<2>> image;
+  for (int i = 0; i < 4; ++i) {
+    if (kids[i] >= 0) {
+      const Node kid = nodes_[kids[i]];  // copied first: push_back may reallocate
+      nodes_.push_back(kid);
+      image = image ? box_hull<2>(*image, nodes_[kids[i]].image) : nodes_[kids[i]].image;
+    } else {
+      nodes_.push_back({Box<2>(), Box<2>(), -2});  // -2: pruned
+    }
+  }
+  nodes_[me].child = first;
+  nodes_[me].image = *image;
+  return me;
+}
+
+void SingularCover::collect(int n, const Box<2>& box, double min_size, Query& q) const {
+  const Node& node = nodes_[n];
+  if (node.child == -2 || !box_overlaps<2>(node.cell, box)) return;
+  if (node.child == -1 || box_subset<2>(node.cell, box) || width(node.cell(0)) <= min_size) {
+    q.image = q.touches ? box_hull<2>(q.image, node.image) : node.image;
+    q.touches = true;
+    return;
+  }
+  for (int i = 0; i < 4; ++i) collect(node.child + i, box, min_size, q);
+}
+
+SingularCover::Query SingularCover::query(const Box<2>& box) const {
+  Query q;
+  if (root_ < 0) return q;
+  const double two_pi = 6.283185307179586;
+  if (!(width(box(0)) < two_pi) || !(width(box(1)) < two_pi)) {
+    q.touches = true;
+    q.image = nodes_[root_].image;
+    return q;
+  }
+  const double min_size = 0.25 * std::max(width(box(0)), width(box(1)));
+  // The lifts of the box that meet the base square [−π, π]².
+  const double k0 = std::round(mid(box(0)) / two_pi), k1 = std::round(mid(box(1)) / two_pi);
+  for (double a = k0 - 1; a <= k0 + 1; a += 1.0)
+    for (double b = k1 - 1; b <= k1 + 1; b += 1.0) {
+      const Box<2> lift(box(0) - Interval(a) * two_pi_interval(), box(1) - Interval(b) * two_pi_interval());
+      collect(root_, lift, min_size, q);
+    }
+  return q;
+}
+
+std::vector<Box<2>> SingularCover::leaves() const {
+  std::vector<Box<2>> out;
+  for (const Node& n : nodes_)
+    if (n.child == -1) out.push_back(n.cell);
+  return out;
+}
+
+std::vector<Box<2>> SingularCover::leaf_images() const {
+  std::vector<Box<2>> out;
+  for (const Node& n : nodes_)
+    if (n.child == -1) out.push_back(n.image);
+  return out;
+}
+
+}  // namespace thom

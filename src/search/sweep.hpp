@@ -1,0 +1,34 @@
+// Parameter sweeps: a grid of parameter boxes over chosen parameters, and the adaptive
+// refinement of a cell into 2^P children (every swept parameter halved).
+#pragma once
+
+#include <vector>
+
+#include "model/parameters.hpp"
+
+namespace thom {
+
+/// One swept parameter: `range` cut into `cells` equal parameter intervals.
+struct SweepAxis {
+  int parameter = 0;  // index into Parameters::kNames
+  Interval range;
+  int cells = 1;
+};
+
+struct SweepSpec {
+  std::vector<SweepAxis> axes;
+  int refine_depth = 0;  // adaptive refinement of cells whose counts are not proved
+  bool active() const { return !axes.empty(); }
+};
+
+/// The grid cells, the first axis varying slowest. Cell bounds are computed from the
+/// grid index, so neighbours share their common bound exactly.
+std::vector<Parameters> sweep_grid(const Parameters& base, const SweepSpec& spec);
+
+/// The 2^P children of a cell, in the same order convention.
+std::vector<Parameters> refine_cell(const Parameters& cell, const SweepSpec& spec);
+
+/// Order of cells in output: by the lower bounds of the swept parameters, in axis order.
+bool cell_before(const Parameters& a, const Parameters& b, const SweepSpec& spec);
+
+}  // namespace thom
