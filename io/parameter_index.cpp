@@ -1,0 +1,13 @@
+#include "io/parameter_index.hpp"
+
+#include "model/parameters.hpp"
+
+namespace thom {
+
+int parameter_index(const std::string& name) {
+  for (int i = 0; i < 7; ++i)
+    if (Parameters::kNames[i] == name) return i;
+  return -1;
+}
+
+}  // namespace thom

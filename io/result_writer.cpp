@@ -1,0 +1,248 @@
+// write_run_file: the RunRecord in the layout of io/FORMAT.md, into a temporary file
+// beside the target that is renamed over it once complete.
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <limits>
+#include <optional>
+
+#include "arith/constants.hpp"
+#include "io/job_config.hpp"
+#include "io/result_file.hpp"
+#include "io/result_layout.hpp"
+#include "systems/map_readings.hpp"
+
+namespace thom {
+namespace {
+
+// What the record does not hold itself comes from its config: J and the precisions.
+// A record whose config text does not parse (it always does when thom wrote it) still
+// gets a file, with NaN precisions and bands spanning [-π, π].
+struct ConfigFacts {
+  Interval theta2 = Interval(-hi(pi_interval()), hi(pi_interval()), true);
+  double cusp_precision = std::numeric_limits<double>::quiet_NaN();
+  double node_precision = std::numeric_limits<double>::quiet_NaN();
+};
+
+ConfigFacts facts_of(const RunRecord& run) {
+  ConfigFacts f;
+  try {
+    const JobConfig c = parse_config(run.config_path, run.config_text);
+    f.theta2 = c.search.theta2;
+    f.cusp_precision = c.search.cusp_precision;
+    f.node_precision = c.search.node_precision;
+  } catch (const ConfigError&) {
+  }
+  return f;
+}
+
+void check_cells(const RunRecord& run) {
+  const auto n = static_cast<std::int64_t>(run.cells.size());
+  for (const WorkItem& w : run.outstanding)
+    if (w.cell < 0 || w.cell >= n)
+      throw h5::WriteError("work item " + std::to_string(w.id) + " belongs to no cell");
+  for (std::size_t i = 0; i < run.cells.size(); ++i) {
+    const CellState& c = run.cells[i];
+    if (c.parent < -1 || c.parent >= n) throw h5::WriteError("the parent of cell " + std::to_string(i) + " is not a cell");
+    if (c.internal_motion.lines.size() != c.internal_motion.bands.size())
+      throw h5::WriteError("cell " + std::to_string(i) + " has internal-motion lines without bands");
+  }
+}
+
+std::vector<int> swept_parameters(const RunRecord& run) {
+  std::vector<int> swept;
+  for (const std::string& name : run.sweep_parameters) {
+    const int p = parameter_index(name);
+    if (p < 0) throw h5::WriteError("unknown swept parameter '" + name + "'");
+    swept.push_back(p);
+  }
+  return swept;
+}
+
+void write_root_attributes(hid_t f, const RunRecord& run, const ConfigFacts& facts) {
+  SearchStats cusp, node;
+  double cusp_seconds = 0.0, node_seconds = 0.0;
+  bool any = false, cusps_proved = true, nodes_proved = true;
+  for (const CellState& c : run.cells) {
+    // A complete cell's report supersedes its raw results (which may be dropped).
+    cusp += c.complete ? c.report.cusp_stats : c.collected.cusp_stats;
+    node += c.complete ? c.report.node_stats : c.collected.node_stats;
+    cusp_seconds += c.complete ? c.report.cusp_seconds : c.collected.cusp_seconds;
+    node_seconds += c.complete ? c.report.node_seconds : c.collected.node_seconds;
+    if (c.status == CellStatus::Refined) continue;  // its finer cells carry the answer
+    any = true;
+    cusps_proved = cusps_proved && c.complete && c.report.cusps_proved();
+    nodes_proved = nodes_proved && c.complete && c.report.nodes_proved();
+  }
+  h5::write_attribute(f, "/", "format", kFormatName);
+  h5::write_attribute(f, "/", "version", run.version);
+  h5::write_attribute(f, "/", "config", run.config_text);
+  h5::write_attribute(f, "/", "config_path", run.config_path);
+  h5::write_attribute(f, "/", "ranks", run.ranks);
+  h5::write_attribute(f, "/", "status", run.status);
+  h5::write_attribute(f, "/", "wall_seconds", run.wall_seconds);
+  h5::write_attribute(f, "/", "cusp_boxes", cusp.boxes);
+  h5::write_attribute(f, "/", "node_boxes", node.boxes);
+  h5::write_attribute(f, "/", "cusp_newton_calls", cusp.newton_calls);
+  h5::write_attribute(f, "/", "node_newton_calls", node.newton_calls);
+  h5::write_attribute(f, "/", "cusp_bisections", cusp.bisections);
+  h5::write_attribute(f, "/", "node_bisections", node.bisections);
+  h5::write_attribute(f, "/", "cusp_seconds", cusp_seconds);
+  h5::write_attribute(f, "/", "node_seconds", node_seconds);
+  h5::write_attribute(f, "/", "cusps_proved", static_cast<std::int8_t>(any && cusps_proved));
+  h5::write_attribute(f, "/", "nodes_proved", static_cast<std::int8_t>(any && nodes_proved));
+  h5::write_attribute(f, "/", "cusp_precision", facts.cusp_precision);
+  h5::write_attribute(f, "/", "node_precision", facts.node_precision);
+  h5::write_attribute(f, "/", "sweep", static_cast<std::int8_t>(run.is_sweep));
+}
+
+// /parameters: the box of the whole job, the hull of its cells.
+void write_parameters(hid_t f, const RunRecord& run) {
+  Table<double> t({2});
+  for (int p = 0; p < 7; ++p) {
+    double l = std::numeric_limits<double>::quiet_NaN(), h = l;
+    for (std::size_t i = 0; i < run.cells.size(); ++i) {
+      const Interval& x = run.cells[i].params[p];
+      l = i == 0 ? lo(x) : std::min(l, lo(x));
+      h = i == 0 ? hi(x) : std::max(h, hi(x));
+    }
+    t.values.push_back(l);
+    t.values.push_back(h);
+  }
+  h5::write_table(f, "/parameters", t);
+  h5::write_attribute(f, "/parameters", "names", kParameterNames);
+}
+
+// The images (ρ², z) of the singular-set boxes of one cell.
+std::vector<Box<2>> images(const CellState& c) {
+  std::vector<Box<2>> out;
+  if (c.singular_set.empty()) return out;
+  UpwardRounding up;
+  const KinematicMap map(c.params);
+  const MapReadings readings(map);
+  for (const Box<2>& b : c.singular_set) {
+    Interval sigma;
+    IVector<2> f;
+    readings.sigma_and_image(b, sigma, f);
+    out.push_back(f);
+  }
+  return out;
+}
+
+void write_results(hid_t f, const RunRecord& run, const ConfigFacts& facts) {
+  CellColumns cells;
+  CuspColumns cusps;
+  NodeColumns nodes;
+  UndecidedColumns undecided;
+  InternalMotionColumns motion;
+  SingularSetColumns singular;
+  for (std::size_t i = 0; i < run.cells.size(); ++i) {
+    const CellState& c = run.cells[i];
+    const auto cell = static_cast<std::int32_t>(i);
+    cells.add(c);
+    const InternalMotion& im = c.internal_motion;
+    for (std::size_t k = 0; k < im.bands.size(); ++k)
+      motion.add(facts.theta2, im.bands[k], im.lines[k], cell);
+    const std::vector<Box<2>> image = images(c);
+    for (std::size_t k = 0; k < c.singular_set.size(); ++k) singular.add(c.singular_set[k], image[k], cell);
+    if (!c.complete) continue;  // only resolved answers are results
+    for (const CuspRecord& r : c.report.cusps) cusps.add(r, cell);
+    for (const NodeRecord& r : c.report.nodes) nodes.add(r, cell);
+    for (const auto& u : c.report.cusp_undecided) undecided.add(u, cell);
+    for (const auto& u : c.report.node_undecided) undecided.add(u, cell);
+    for (const auto& u : c.report.pair_undecided) undecided.add_pair(u, cell);
+  }
+  cells.write(f, "/cells");
+  cusps.write(f, "/cusps");
+  nodes.write(f, "/nodes");
+  undecided.write(f, "/indeterminate");
+  motion.write(f, "/internal_motion");
+  singular.write(f, "/singular_set");
+  if (run.is_sweep) {
+    SweepColumns sweep(swept_parameters(run));
+    for (const CellState& c : run.cells) sweep.add(c);
+    sweep.write(f, "/sweep");
+  }
+}
+
+void write_checkpoint(hid_t f, const RunRecord& run) {
+  h5::create_group(f, "/checkpoint");
+  h5::write_attribute(f, "/checkpoint", "next_item_id", run.next_item_id);
+  ItemColumns items;
+  for (const WorkItem& w : run.outstanding) items.add(w);
+  items.write(f, "/checkpoint");
+
+  CollectorColumns raw;
+  CuspColumns cusps;
+  BallRootColumns roots, pair_roots;
+  UndecidedColumns undecided;
+  for (std::size_t i = 0; i < run.cells.size(); ++i) {
+    const CellState& c = run.cells[i];
+    if (c.complete) continue;
+    const auto cell = static_cast<std::int32_t>(i);
+    const CaseCollector& k = c.collected;
+    raw.add(k, cell);
+    for (const CuspRecord& r : k.cusps) cusps.add(r, cell);
+    for (const BallRoot& r : k.ball_roots) roots.add(r, cell);
+    for (const BallRoot& r : k.pair_roots) pair_roots.add(r, cell);
+    for (const auto& u : k.cusp_undecided) undecided.add(u, cell);
+    for (const auto& u : k.node_undecided) undecided.add(u, cell);
+    for (const auto& u : k.pair_undecided) undecided.add_pair(u, cell);
+  }
+  raw.write(f, "/checkpoint/raw");
+  cusps.write(f, "/checkpoint/raw/cusps");
+  roots.write(f, "/checkpoint/raw/ball_roots");
+  pair_roots.write(f, "/checkpoint/raw/pair_roots");
+  undecided.write(f, "/checkpoint/raw/indeterminate");
+}
+
+void write_record(hid_t f, const RunRecord& run) {
+  check_cells(run);
+  const ConfigFacts facts = facts_of(run);
+  write_root_attributes(f, run, facts);
+  write_parameters(f, run);
+  write_results(f, run, facts);
+  h5::create_group(f, "/balance");
+  write_balance(f, "/balance", run.balance);
+  write_checkpoint(f, run);
+}
+
+std::string directory_of(const std::string& path) {
+  const std::size_t slash = path.rfind('/');
+  if (slash == std::string::npos) return ".";
+  return slash == 0 ? "/" : path.substr(0, slash);
+}
+
+// Data on disk before the rename makes it visible, so a crash never leaves a target
+// that names a half-written file.
+void sync_path(const std::string& path, int flags) {
+  const int fd = ::open(path.c_str(), flags);
+  if (fd < 0) return;
+  ::fsync(fd);
+  ::close(fd);
+}
+
+}  // namespace
+
+void write_run_file(const std::string& path, const RunRecord& run) {
+  h5::silence_errors();
+  const std::string tmp = path + ".tmp-" + std::to_string(::getpid());
+  try {
+    h5::Handle file = h5::create_file(tmp);
+    write_record(file.get(), run);
+    if (H5Fclose(file.release()) < 0) throw h5::WriteError("cannot close " + tmp + " (" + h5::last_error() + ")");
+    sync_path(tmp, O_RDONLY);
+    if (std::rename(tmp.c_str(), path.c_str()) != 0)
+      throw h5::WriteError("cannot rename " + tmp + ": " + std::strerror(errno));
+    sync_path(directory_of(path), O_RDONLY | O_DIRECTORY);
+  } catch (const std::exception& e) {
+    std::remove(tmp.c_str());
+    throw FileError(path + ": cannot write the result file: " + e.what());
+  }
+}
+
+}  // namespace thom
