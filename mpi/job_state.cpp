@@ -1,0 +1,192 @@
+#include "mpi/job_state.hpp"
+
+#include <algorithm>
+#include <stdexcept>
+
+#include "mpi/cell_order.hpp"
+#include "search/sweep.hpp"
+
+#ifndef THOM_VERSION
+#define THOM_VERSION "unknown"
+#endif
+
+namespace thom {
+
+JobState::JobState(const JobConfig& config, std::pair<int, int> slice) : config_(config) {
+  if (config_.sweep.active()) {
+    const std::vector<Parameters> grid = sweep_grid(config_.manipulator, config_.sweep);
+    const std::size_t n = grid.size(), k = slice.first, parts = slice.second;
+    const std::size_t begin = n * k / parts, end = n * (k + 1) / parts;
+    for (std::size_t i = begin; i < end; ++i) add_cell(grid[i], -1, 0);
+  } else {
+    add_cell(config_.manipulator, -1, 0);
+  }
+  for (std::size_t c = 0; c < cells_.size(); ++c) queue_items(static_cast<int>(c));
+}
+
+JobState::JobState(const JobConfig& config, RunRecord resumed) : config_(config) {
+  previous_wall_ = resumed.wall_seconds;
+  next_id_ = resumed.next_item_id;
+  for (CellState& s : resumed.cells) {
+    Cell c;
+    c.state = std::move(s);
+    cells_.push_back(std::move(c));
+  }
+  for (WorkItem& w : resumed.outstanding) {
+    if (w.cell < 0 || w.cell >= static_cast<std::int32_t>(cells_.size()) || cells_[w.cell].state.complete)
+      throw std::runtime_error("checkpoint: an outstanding item refers to no open cell");
+    ++cells_[w.cell].open_items;
+    queue_.push_back(std::move(w));
+  }
+  for (std::size_t c = 0; c < cells_.size(); ++c)
+    if (!cells_[c].state.complete && cells_[c].open_items == 0) finish_cell(static_cast<int>(c));
+}
+
+void JobState::add_cell(const Parameters& p, std::int32_t parent, std::int32_t depth) {
+  Cell c;
+  c.state.params = p;
+  c.state.parent = parent;
+  c.state.depth = depth;
+  cells_.push_back(std::move(c));
+}
+
+CaseAnalysis& JobState::analysis(int cell) {
+  Cell& c = cells_.at(cell);
+  if (!c.analysis) c.analysis = std::make_unique<CaseAnalysis>(c.state.params, config_.search);
+  return *c.analysis;
+}
+
+void JobState::queue_items(int cell) {
+  CaseAnalysis& a = analysis(cell);
+  cells_[cell].state.internal_motion = a.internal_motion();
+  for (WorkItem& w : a.initial_items(cell, next_id_)) {
+    ++cells_[cell].open_items;
+    queue_.push_back(std::move(w));
+  }
+  if (cells_[cell].open_items == 0) finish_cell(cell);
+}
+
+WorkItem JobState::pop() {
+  WorkItem w = std::move(queue_.front());
+  queue_.pop_front();
+  running_[w.id] = w;
+  return w;
+}
+
+void JobState::requeue(std::uint64_t id) {
+  auto it = running_.find(id);
+  if (it == running_.end()) return;
+  queue_.push_front(std::move(it->second));
+  running_.erase(it);
+}
+
+void JobState::complete(std::uint64_t id, const ItemResult& r) {
+  auto it = running_.find(id);
+  if (it == running_.end()) throw std::logic_error("result for an item that is not running");
+  const int cell = it->second.cell;
+  running_.erase(it);
+  cells_[cell].state.collected.add(r);
+  ++items_done_;
+  close_item(cell);
+}
+
+std::uint64_t JobState::split(std::uint64_t id, const ItemResult& partial, std::vector<FlatBox> given,
+                              std::vector<FlatBox> kept) {
+  auto it = running_.find(id);
+  if (it == running_.end()) throw std::logic_error("donation from an item that is not running");
+  const WorkItem original = it->second;
+  running_.erase(it);
+  Cell& c = cells_[original.cell];
+  c.state.collected.add(partial);
+  ++items_done_;
+  std::uint64_t kept_id = 0;
+  if (!given.empty()) {
+    WorkItem g{next_id_++, original.cell, original.kind, std::move(given)};
+    ++c.open_items;
+    queue_.push_front(std::move(g));
+  }
+  if (!kept.empty()) {
+    WorkItem k{next_id_++, original.cell, original.kind, std::move(kept)};
+    kept_id = k.id;
+    ++c.open_items;
+    running_[k.id] = std::move(k);
+  }
+  close_item(original.cell);
+  return kept_id;
+}
+
+void JobState::close_item(int cell) {
+  if (--cells_[cell].open_items == 0) finish_cell(cell);
+}
+
+void JobState::finish_cell(int cell) {
+  CaseAnalysis& a = analysis(cell);
+  CellState& s = cells_[cell].state;
+  s.report = s.collected.resolve(a);
+  s.internal_motion = a.internal_motion();
+  s.complete = true;
+  s.seconds = s.report.cusp_seconds + s.report.node_seconds;
+  s.collected = CaseCollector();  // the report holds what is kept
+  const bool proved = (!config_.search.search_cusps || s.report.cusps_proved()) &&
+                      (!config_.search.search_nodes || s.report.nodes_proved());
+  cells_[cell].analysis.reset();
+  if (proved) {
+    s.status = CellStatus::Proved;
+  } else if (config_.sweep.active() && s.depth < config_.sweep.refine_depth) {
+    s.status = CellStatus::Refined;
+    const Parameters parent = s.params;
+    const std::int32_t depth = s.depth + 1;
+    for (const Parameters& child : refine_cell(parent, config_.sweep)) {
+      add_cell(child, cell, depth);
+      queue_items(static_cast<int>(cells_.size()) - 1);
+    }
+  } else {
+    s.status = CellStatus::Boundary;
+  }
+}
+
+JobState::Progress JobState::progress() const {
+  Progress p;
+  p.items_done = items_done_;
+  p.items_queued = queue_.size();
+  p.items_running = running_.size();
+  p.cells = cells_.size();
+  for (const Cell& c : cells_) {
+    const CellState& s = c.state;
+    if (s.complete) {
+      ++p.cells_done;
+      p.boxes += s.report.cusp_stats.boxes + s.report.node_stats.boxes;
+      p.cusps += s.report.cusps.size();
+      p.nodes += s.report.nodes.size();
+    } else {
+      p.boxes += s.collected.cusp_stats.boxes + s.collected.node_stats.boxes;
+      p.cusps += s.collected.cusps.size();
+      for (const BallRoot& b : s.collected.ball_roots) p.nodes += lo(b.tight(kR)) > 0.0 ? 1 : 0;
+    }
+  }
+  return p;
+}
+
+RunRecord JobState::snapshot(const std::string& status, double wall_seconds, int ranks,
+                             const Balance& balance) const {
+  RunRecord r;
+  r.version = THOM_VERSION;
+  r.config_path = config_.path;
+  r.config_text = config_.text;
+  r.ranks = ranks;
+  r.status = status;
+  r.wall_seconds = previous_wall_ + wall_seconds;
+  r.is_sweep = config_.sweep.active();
+  for (const SweepAxis& a : config_.sweep.axes)
+    r.sweep_parameters.emplace_back(Parameters::kNames[a.parameter]);
+  for (const Cell& c : cells_) r.cells.push_back(c.state);
+  r.balance = balance;
+  r.next_item_id = next_id_;
+  for (const auto& [id, w] : running_) r.outstanding.push_back(w);
+  for (const WorkItem& w : queue_) r.outstanding.push_back(w);
+  // Canonical order, independent of the order in which cells were completed.
+  if (r.is_sweep) put_in_canonical_order(r, config_.sweep);
+  return r;
+}
+
+}  // namespace thom

@@ -1,0 +1,83 @@
+// The master's bookkeeping, free of MPI: cells (parameter boxes) and their analyses, the
+// queue of work items, items running, results collected, refinement of sweep cells, and
+// the snapshot written to the result file. The serial driver and the MPI master share it.
+#pragma once
+
+#include <deque>
+#include <map>
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "io/job_config.hpp"
+#include "io/run_record.hpp"
+#include "search/case_analysis.hpp"
+
+namespace thom {
+
+class JobState {
+ public:
+  /// A new job; with `slice` = {k, n} only the k-th of n contiguous slices of the sweep
+  /// grid is run.
+  JobState(const JobConfig& config, std::pair<int, int> slice = {0, 1});
+  /// A job resumed from a checkpoint.
+  JobState(const JobConfig& config, RunRecord resumed);
+
+  const JobConfig& config() const { return config_; }
+  const Parameters& cell_params(int cell) const { return cells_.at(cell).state.params; }
+
+  bool has_queued() const { return !queue_.empty(); }
+  /// Next item (it becomes running).
+  WorkItem pop();
+  /// Puts a running item back at the front of the queue (its worker is gone).
+  void requeue(std::uint64_t id);
+  /// A running item has finished; `r` holds all its conclusions.
+  void complete(std::uint64_t id, const ItemResult& r);
+  /// A running item was split: `partial` holds its conclusions so far, `given` boxes go
+  /// to the queue as a new item, `kept` boxes continue on the same worker as a new running
+  /// item, whose id is returned.
+  std::uint64_t split(std::uint64_t id, const ItemResult& partial, std::vector<FlatBox> given,
+                      std::vector<FlatBox> kept);
+
+  bool finished() const { return queue_.empty() && running_.empty(); }
+
+  /// Totals over all cells so far (for progress lines).
+  struct Progress {
+    std::uint64_t items_done = 0, items_queued = 0, items_running = 0;
+    std::uint64_t boxes = 0;
+    std::uint64_t cusps = 0, nodes = 0;  // certified so far (raw, before merging)
+    std::uint64_t cells_done = 0, cells = 0;
+  };
+  Progress progress() const;
+
+  /// The record to write; cells in canonical order, outstanding = queued + running.
+  RunRecord snapshot(const std::string& status, double wall_seconds, int ranks,
+                     const Balance& balance) const;
+
+  /// Wall seconds of earlier runs (resume).
+  double previous_wall_seconds() const { return previous_wall_; }
+
+  /// The analysis of a cell that is not finished (built on first use).
+  CaseAnalysis& analysis(int cell);
+
+ private:
+  struct Cell {
+    CellState state;
+    std::unique_ptr<CaseAnalysis> analysis;
+    std::uint64_t open_items = 0;  // queued + running
+  };
+  void add_cell(const Parameters& p, std::int32_t parent, std::int32_t depth);
+  void queue_items(int cell);
+  void close_item(int cell);
+  void finish_cell(int cell);
+
+  JobConfig config_;
+  std::vector<Cell> cells_;
+  std::deque<WorkItem> queue_;
+  std::map<std::uint64_t, WorkItem> running_;
+  std::uint64_t next_id_ = 0;
+  std::uint64_t items_done_ = 0;
+  double previous_wall_ = 0.0;
+};
+
+}  // namespace thom

@@ -1,0 +1,25 @@
+// Progress of a long run on stderr: a line rewritten in place on a terminal, a quiet log
+// line now and then otherwise.
+#pragma once
+
+#include <chrono>
+
+#include "mpi/job_state.hpp"
+
+namespace thom {
+
+class ProgressReporter {
+ public:
+  explicit ProgressReporter(bool quiet);
+  /// Called often; prints when due. `live_boxes` adds boxes of items still running.
+  void update(const JobState::Progress& p, std::uint64_t live_boxes, double elapsed);
+  /// Ends the in-place line.
+  void finish();
+
+ private:
+  bool quiet_, tty_;
+  double last_ = -1e9;
+  bool dirty_ = false;
+};
+
+}  // namespace thom

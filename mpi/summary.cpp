@@ -1,0 +1,84 @@
+#include "mpi/summary.hpp"
+
+#include <cstdio>
+#include <map>
+#include <string>
+#include <tuple>
+
+namespace thom {
+namespace {
+
+std::string fmt(const char* f, double a, double b) {
+  char buf[128];
+  std::snprintf(buf, sizeof buf, f, a, b);
+  return buf;
+}
+
+std::string point(const Box<2>& b) { return fmt("(%.12f, %.12f)", mid(b(0)), mid(b(1))); }
+std::string image(const Box<2>& b) { return fmt("rho^2 = %.10f, z = %+.10f", mid(b(0)), mid(b(1))); }
+
+void print_case(std::ostream& out, const RunRecord& run, const CellState& c) {
+  const CaseReport& r = c.report;
+  const InternalMotion& im = c.internal_motion;
+  if (im.lines.empty()) {
+    out << "internal motion: none\n";
+  } else {
+    out << "internal motion: " << im.lines.size() << " line(s), searched outside bands";
+    for (const Interval& b : im.bands) out << fmt(" theta3 in [%.9f, %.9f]", lo(b), hi(b));
+    out << "\n";
+  }
+  if (r.cusps_searched) {
+    out << "cusps: " << r.cusps.size() << (r.cusps_proved() ? " (proved; nothing undecided)" : " certified, ")
+        << (r.cusps_proved() ? "" : std::to_string(r.cusp_undecided.size()) + " boxes undecided")
+        << fmt("   [%.3f s, %.0f boxes]\n", r.cusp_seconds, static_cast<double>(r.cusp_stats.boxes));
+    for (std::size_t i = 0; i < r.cusps.size(); ++i)
+      out << "  c" << i + 1 << "  (theta2, theta3) = " << point(r.cusps[i].tight) << "   "
+          << image(r.cusps[i].workspace) << "\n";
+  }
+  if (r.nodes_searched) {
+    out << "nodes: " << r.nodes.size() << (r.nodes_proved() ? " (proved; nothing undecided)" : " certified, ")
+        << (r.nodes_proved() ? "" : std::to_string(r.node_undecided.size()) + " boxes undecided")
+        << fmt("   [%.3f s, %.0f boxes]\n", r.node_seconds, static_cast<double>(r.node_stats.boxes));
+    for (std::size_t i = 0; i < r.nodes.size(); ++i)
+      out << "  n" << i + 1 << "  " << point(r.nodes[i].first) << " & " << point(r.nodes[i].second) << "   "
+          << image(r.nodes[i].workspace) << "\n";
+  }
+  (void)run;
+}
+
+void print_sweep(std::ostream& out, const CellState* cells, std::size_t n) {
+  std::map<std::tuple<int, int, int>, int> classes;
+  int leaves = 0, proved = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const CellState& c = cells[i];
+    if (c.status == CellStatus::Refined) continue;
+    ++leaves;
+    if (c.status == CellStatus::Proved) {
+      ++proved;
+      ++classes[{static_cast<int>(c.report.cusps.size()), static_cast<int>(c.report.nodes.size()),
+                 c.internal_motion.lines.empty() ? 0 : 1}];
+    }
+  }
+  out << "sweep: " << n << " cells, " << leaves << " leaves, " << proved << " proved, " << leaves - proved
+      << " boundary/undecided\n";
+  for (const auto& [k, count] : classes)
+    out << "  " << std::get<0>(k) << " cusps, " << std::get<1>(k) << " nodes" << (std::get<2>(k) ? ", internal motion" : "")
+        << ": " << count << " cells\n";
+}
+
+}  // namespace
+
+void print_summary(std::ostream& out, const RunRecord& run, const std::string& output_path) {
+  out << "thom " << run.version << ": " << run.config_path << " (" << run.ranks << " rank"
+      << (run.ranks > 1 ? "s, " + std::to_string(run.ranks - 1) + " worker" + (run.ranks > 2 ? "s" : "") : "")
+      << ")\n";
+  if (run.is_sweep)
+    print_sweep(out, run.cells.data(), run.cells.size());
+  else if (!run.cells.empty() && run.cells[0].complete)
+    print_case(out, run, run.cells[0]);
+  char wall[64];
+  std::snprintf(wall, sizeof wall, "%.2f", run.wall_seconds);
+  out << "written " << output_path << " (status " << run.status << ", " << wall << " s wall)\n";
+}
+
+}  // namespace thom
