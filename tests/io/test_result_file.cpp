@@ -1,0 +1,298 @@
+// The HDF5 result file: exact round trips of records with real solver content, atomic
+// replacement, and clear refusals of files that are not complete thom files.
+#include <gtest/gtest.h>
+#include <hdf5.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <random>
+#include <sstream>
+
+#include "io/result_file.hpp"
+#include "record_compare.hpp"
+#include "sample_run.hpp"
+
+namespace fs = std::filesystem;
+using namespace thom;
+
+namespace {
+
+std::string read_bytes(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+void write_bytes(const fs::path& p, const std::string& bytes) {
+  std::ofstream out(p, std::ios::binary | std::ios::trunc);
+  out << bytes;
+}
+
+// Entries of `dir` other than `keep`.
+std::vector<std::string> strays(const fs::path& dir, const std::vector<std::string>& keep) {
+  std::vector<std::string> out;
+  for (const auto& e : fs::directory_iterator(dir)) {
+    const std::string name = e.path().filename().string();
+    if (std::find(keep.begin(), keep.end(), name) == keep.end()) out.push_back(name);
+  }
+  return out;
+}
+
+class ResultFile : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    dir_ = fs::temp_directory_path() / ("thom_io_" + std::to_string(::getpid()) + "_" + info->name());
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  std::string path(const std::string& name) const { return (dir_ / name).string(); }
+
+  // read_run_file must refuse `file` with one line that names it, leaving it untouched.
+  void expect_refused(const std::string& file, const std::string& why) {
+    const std::string before = read_bytes(file);
+    try {
+      read_run_file(file);
+      ADD_FAILURE() << "read_run_file accepted " << file;
+    } catch (const FileError& e) {
+      const std::string msg = e.what();
+      EXPECT_EQ(msg.rfind(file + ": ", 0), 0u) << msg;
+      EXPECT_EQ(msg.find('\n'), std::string::npos) << msg;
+      EXPECT_NE(msg.find(why), std::string::npos) << msg;
+    }
+    EXPECT_EQ(read_bytes(file), before) << "the refused file was modified";
+  }
+
+  fs::path dir_;
+};
+
+TEST_F(ResultFile, InterruptedSweepRoundTripsExactly) {
+  const RunRecord run = samples::interrupted_sweep_record();
+  // The sample must exercise every kind of content, or the round trip proves little.
+  ASSERT_EQ(run.cells.size(), 3u);
+  ASSERT_FALSE(run.cells[0].report.nodes.empty());
+  ASSERT_FALSE(run.cells[0].internal_motion.lines.empty());
+  ASSERT_FALSE(run.cells[0].singular_set.empty());
+  ASSERT_FALSE(run.cells[1].complete);
+  ASSERT_FALSE(run.cells[1].collected.cusps.empty());
+  ASSERT_FALSE(run.cells[1].collected.cusp_undecided.empty());
+  ASSERT_FALSE(run.cells[1].collected.ball_roots.empty());
+  ASSERT_FALSE(run.cells[1].collected.node_undecided.empty());
+  ASSERT_FALSE(run.cells[2].report.cusps.empty());
+  ASSERT_FALSE(run.cells[2].report.cusp_undecided.empty());
+  ASSERT_FALSE(run.outstanding.empty());
+
+  const std::string file = path("sweep.h5");
+  write_run_file(file, run);
+  samples::expect_same_record(run, read_run_file(file));
+}
+
+TEST_F(ResultFile, SingleCaseRoundTripsExactly) {
+  const RunRecord run = samples::case_e_record(false);
+  ASSERT_EQ(run.cells.size(), 1u);
+  ASSERT_EQ(run.cells[0].report.cusps.size(), 4u);  // paper, Table 1, case e
+  const std::string file = path("e.h5");
+  write_run_file(file, run);
+  const RunRecord back = read_run_file(file);
+  EXPECT_FALSE(back.is_sweep);
+  samples::expect_same_record(run, back);
+}
+
+TEST_F(ResultFile, OpensWithH5dump) {
+  if (std::system("command -v h5dump > /dev/null 2>&1") != 0) GTEST_SKIP() << "no h5dump";
+  const std::string file = path("e.h5");
+  write_run_file(file, samples::case_e_record(false));
+  EXPECT_EQ(std::system(("h5dump " + file + " > /dev/null 2>&1").c_str()), 0);
+  // h5dump itself fails on a foreign file, so the check above can fail.
+  write_bytes(path("junk.h5"), "not HDF5 at all");
+  EXPECT_NE(std::system(("h5dump " + path("junk.h5") + " > /dev/null 2>&1").c_str()), 0);
+}
+
+TEST_F(ResultFile, ReplacesAnExistingFileAtomically) {
+  const std::string file = path("run.h5");
+  RunRecord first = samples::case_e_record(false);
+  first.status = "running";
+  write_run_file(file, first);
+  const std::string old_bytes = read_bytes(file);
+  struct stat before {};
+  ASSERT_EQ(::stat(file.c_str(), &before), 0);
+  // A reader holding the old file open keeps seeing the complete old file: the new one
+  // is a different file renamed over the name, never the old one rewritten in place.
+  std::ifstream reader(file, std::ios::binary);
+
+  RunRecord second = first;
+  second.status = "complete";
+  second.wall_seconds = 99.0;
+  write_run_file(file, second);
+
+  struct stat after {};
+  ASSERT_EQ(::stat(file.c_str(), &after), 0);
+  EXPECT_NE(before.st_ino, after.st_ino);
+  std::ostringstream seen;
+  seen << reader.rdbuf();
+  EXPECT_EQ(seen.str(), old_bytes);
+  EXPECT_EQ(read_run_file(file).status, "complete");
+  EXPECT_EQ(read_run_file(file).wall_seconds, 99.0);
+  EXPECT_EQ(strays(dir_, {"run.h5"}), std::vector<std::string>{});
+}
+
+TEST_F(ResultFile, FailedWriteLeavesTargetAndNoTemporary) {
+  const std::string file = path("run.h5");
+  RunRecord run = samples::case_e_record(false);
+  write_run_file(file, run);
+  const std::string bytes = read_bytes(file);
+  run.is_sweep = true;
+  run.sweep_parameters = {"d5"};  // no such parameter: the writer gives up midway
+  try {
+    write_run_file(file, run);
+    ADD_FAILURE() << "wrote a sweep over an unknown parameter";
+  } catch (const FileError& e) {
+    EXPECT_EQ(std::string(e.what()).rfind(file + ": ", 0), 0u) << e.what();
+  }
+  EXPECT_EQ(read_bytes(file), bytes);
+  EXPECT_EQ(strays(dir_, {"run.h5"}), std::vector<std::string>{});
+}
+
+TEST_F(ResultFile, WriteIntoMissingDirectoryFails) {
+  const std::string file = path("no/such/dir/run.h5");
+  EXPECT_THROW(write_run_file(file, samples::case_e_record(false)), FileError);
+  EXPECT_EQ(strays(dir_, {}), std::vector<std::string>{});
+}
+
+TEST_F(ResultFile, RefusesTruncatedFiles) {
+  const std::string good = path("good.h5");
+  write_run_file(good, samples::interrupted_sweep_record());
+  const std::string bytes = read_bytes(good);
+  ASSERT_GT(bytes.size(), 4096u);
+  for (const double fraction : {0.9, 0.5, 0.1}) {
+    const std::string cut = path("cut.h5");
+    write_bytes(cut, bytes.substr(0, static_cast<std::size_t>(fraction * bytes.size())));
+    expect_refused(cut, "damaged");
+  }
+}
+
+TEST_F(ResultFile, RefusesRandomBytes) {
+  std::mt19937 gen(7);
+  std::string junk(10000, '\0');
+  for (char& c : junk) c = static_cast<char>(gen());
+  write_bytes(path("random.h5"), junk);
+  expect_refused(path("random.h5"), "not an HDF5 file");
+}
+
+TEST_F(ResultFile, RefusesForeignHdf5Files) {
+  // A valid HDF5 file with a dataset, written by "someone else": no format attribute.
+  const std::string file = path("foreign.h5");
+  {
+    const hid_t f = H5Fcreate(file.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+    ASSERT_GE(f, 0);
+    const hsize_t dims[1] = {3};
+    const hid_t space = H5Screate_simple(1, dims, nullptr);
+    const hid_t d = H5Dcreate2(f, "cusps", H5T_IEEE_F64LE, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+    const double v[3] = {1, 2, 3};
+    H5Dwrite(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, v);
+    H5Dclose(d);
+    H5Sclose(space);
+    ASSERT_GE(H5Fclose(f), 0);
+  }
+  expect_refused(file, "not a thom result file");
+}
+
+TEST_F(ResultFile, RefusesOtherFormatNames) {
+  const std::string file = path("other.h5");
+  {
+    const hid_t f = H5Fcreate(file.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+    ASSERT_GE(f, 0);
+    const hid_t type = H5Tcopy(H5T_C_S1);
+    H5Tset_size(type, 6);
+    const hid_t space = H5Screate(H5S_SCALAR);
+    const hid_t a = H5Acreate2(f, "format", type, space, H5P_DEFAULT, H5P_DEFAULT);
+    H5Awrite(a, type, "thom-2");
+    H5Aclose(a);
+    H5Sclose(space);
+    H5Tclose(type);
+    ASSERT_GE(H5Fclose(f), 0);
+  }
+  expect_refused(file, "format 'thom-2'");
+}
+
+// A thom file with one dataset unlinked: named in the refusal.
+TEST_F(ResultFile, RefusesFilesWithMissingDatasets) {
+  const std::string file = path("holed.h5");
+  write_run_file(file, samples::case_e_record(false));
+  {
+    const hid_t f = H5Fopen(file.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+    ASSERT_GE(f, 0);
+    ASSERT_GE(H5Ldelete(f, "/nodes/ball", H5P_DEFAULT), 0);
+    ASSERT_GE(H5Fclose(f), 0);
+  }
+  expect_refused(file, "'/nodes/ball' is missing");
+}
+
+// A thom file whose cusp rows point at a cell that does not exist.
+TEST_F(ResultFile, RefusesFilesWithDanglingCells) {
+  const std::string file = path("dangling.h5");
+  write_run_file(file, samples::case_e_record(false));
+  {
+    const hid_t f = H5Fopen(file.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+    ASSERT_GE(f, 0);
+    const hid_t d = H5Dopen2(f, "/cusps/cell", H5P_DEFAULT);
+    const std::int32_t cells[4] = {0, 0, 5, 0};
+    ASSERT_GE(H5Dwrite(d, H5T_NATIVE_INT32, H5S_ALL, H5S_ALL, H5P_DEFAULT, cells), 0);
+    H5Dclose(d);
+    ASSERT_GE(H5Fclose(f), 0);
+  }
+  expect_refused(file, "cell 5");
+}
+
+TEST_F(ResultFile, RefusesMissingFilesAndDirectories) {
+  for (const std::string& p : {path("absent.h5"), dir_.string()}) {
+    try {
+      read_run_file(p);
+      ADD_FAILURE() << p;
+    } catch (const FileError& e) {
+      EXPECT_EQ(std::string(e.what()).rfind(p + ": ", 0), 0u) << e.what();
+    }
+  }
+}
+
+TEST_F(ResultFile, CheckWritableTouchesNothing) {
+  EXPECT_NO_THROW(check_writable(path("new.h5")));
+  EXPECT_EQ(strays(dir_, {}), std::vector<std::string>{});  // nothing created
+
+  const std::string existing = path("old.h5");
+  write_bytes(existing, "previous content");
+  struct stat before {};
+  ASSERT_EQ(::stat(existing.c_str(), &before), 0);
+  EXPECT_NO_THROW(check_writable(existing));
+  struct stat after {};
+  ASSERT_EQ(::stat(existing.c_str(), &after), 0);
+  EXPECT_EQ(read_bytes(existing), "previous content");
+  EXPECT_EQ(before.st_mtim.tv_nsec, after.st_mtim.tv_nsec);
+  EXPECT_EQ(before.st_mtim.tv_sec, after.st_mtim.tv_sec);
+
+  EXPECT_THROW(check_writable(path("missing/new.h5")), FileError);
+  EXPECT_THROW(check_writable(dir_.string()), FileError);  // a directory is not a file
+  EXPECT_THROW(check_writable(existing + "/x.h5"), FileError);  // parent is a file
+  EXPECT_THROW(check_writable(""), FileError);
+}
+
+TEST_F(ResultFile, CheckWritableRefusesReadOnlyPlaces) {
+  if (::geteuid() == 0) GTEST_SKIP() << "root may write anywhere";
+  const fs::path locked = dir_ / "locked";
+  fs::create_directories(locked);
+  const std::string ro = path("ro.h5");
+  write_bytes(ro, "x");
+  fs::permissions(locked, fs::perms::owner_read | fs::perms::owner_exec);
+  fs::permissions(ro, fs::perms::owner_read);
+  EXPECT_THROW(check_writable((locked / "new.h5").string()), FileError);
+  EXPECT_THROW(check_writable(ro), FileError);
+  fs::permissions(locked, fs::perms::owner_all);
+}
+
+}  // namespace

@@ -1,0 +1,65 @@
+// The oracle's independent count of the cusps and nodes of one point manipulator in a
+// joint box J, by a method unrelated to interval analysis:
+//  1. trace the singular curves S (singular_curves.hpp);
+//  2. cusps: along S the image tangent Df·w reverses exactly at a cusp (Df·w = (n·w)·g
+//     on S, with n·w changing sign), so every segment whose ends have
+//     (Df·w)(a)·(Df·w)(b) < 0 is a candidate, polished by MPFR Newton on Df·w = 0 and
+//     kept when w ≠ 0 and Df ≠ 0 there;
+//  3. nodes: the chords f(a)f(b) of the image curves f(S) are intersected pairwise
+//     (bucketed), skipping pairs that are neighbours on S, and every crossing is
+//     polished by MPFR Newton on system (3) and kept when its two points are distinct;
+//  4. internal motion (the tip on joint axis 2: a whole line θ3 = const maps to one
+//     point) is found from the joint-2 frame and its lines are left out, as in the paper.
+// Roots are deduplicated on the torus and restricted to J (both points, for a node).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "design.hpp"
+#include "newton.hpp"
+
+namespace reference {
+
+struct JointBox {
+  std::string lo2 = "-3.1415", hi2 = "3.1415", lo3 = "-3.1415", hi3 = "3.1415";
+  bool contains(const JointPoint& t) const;  // t reduced to [−π, π)
+};
+
+struct CensusOptions {
+  int grid = 512;
+  JointBox joints;
+};
+
+struct CuspRoot {
+  JointPoint theta;   // reduced to [−π, π)
+  Vec2<Real> image;   // (ρ², z)
+};
+
+struct NodeRoot {
+  JointPoint first, second;  // reduced; first has the smaller θ2
+  Vec2<Real> image;
+};
+
+struct Census {
+  std::vector<Real> internal_motion;  // θ3 of the lines, in [−π, π)
+  std::vector<CuspRoot> cusps;        // sorted by θ2, then θ3
+  std::vector<NodeRoot> nodes;        // sorted by the first point
+  int cusp_candidates = 0;            // segments where Df·w reverses
+  int critical_points = 0;            // candidates that polished to w = 0 or Df = 0
+  int unresolved_cusp_candidates = 0; // Newton did not converge near the candidate
+  int node_candidates = 0;            // chord crossings
+  int diagonal_candidates = 0;        // polished to (or towards) a = b: no node
+  int unresolved_node_candidates = 0;
+};
+
+Census take_census(const Design& design, const CensusOptions& options = {});
+
+/// θ3 of the internal-motion lines: p_x(θ3) = p_y(θ3) = 0 in the joint-2 frame.
+std::vector<Real> internal_motion_lines(const DesignValues<Real>& p);
+
+/// The cusp and node of the oracle nearest (torus max-norm) to a given point or pair.
+double distance(const JointPoint& a, const JointPoint& b);
+double pair_distance(const NodeRoot& n, const JointPoint& a, const JointPoint& b);
+
+}  // namespace reference
