@@ -15,3 +15,5 @@ target_link_libraries(thom_driver PUBLIC thom_io thom_core Boost::mpi Boost::ser
 
 add_executable(thom_mpi main.cpp)
 target_link_libraries(thom_mpi PRIVATE thom_driver)
+# build/thom_mpi, where the README and the job scripts look for it.
+set_target_properties(thom_mpi PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

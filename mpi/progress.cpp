@@ -6,7 +6,9 @@
 
 namespace thom {
 
-ProgressReporter::ProgressReporter(bool quiet) : quiet_(quiet), tty_(isatty(STDERR_FILENO) != 0) {}
+// Off a terminal the first log line comes after one period: short runs stay quiet.
+ProgressReporter::ProgressReporter(bool quiet)
+    : quiet_(quiet), tty_(isatty(STDERR_FILENO) != 0), last_(tty_ ? -1e9 : 0.0) {}
 
 void ProgressReporter::update(const JobState::Progress& p, std::uint64_t live_boxes, double elapsed) {
   if (quiet_) return;

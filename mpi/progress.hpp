@@ -18,7 +18,7 @@ class ProgressReporter {
 
  private:
   bool quiet_, tty_;
-  double last_ = -1e9;
+  double last_;
   bool dirty_ = false;
 };
 
