@@ -5,6 +5,7 @@
 
 #include "arith/constants.hpp"
 #include "arith/trig.hpp"
+#include "newton/interval_newton.hpp"
 #include "search/ball_domain.hpp"
 #include "systems/pair_system.hpp"
 
@@ -64,20 +65,54 @@ bool kernel_angle_in(const Interval& phi, const IVector<2>& w) {
 // proved to hold a unique root and the kernel direction at c lies in its φ-range: then
 // (c, 0, φ_c) is that root, so it has r = 0. For a parameter box the cusp moves; when its
 // box sticks out of the ball root's uniqueness box, uniqueness is proved on their hull.
+// Over a parameter box the cusp's tight box and its w are hulls over all parameters,
+// looser than the motion of the root itself. Bisect the parameter box until on each
+// piece the cusp of every parameter lies in the ball root's uniqueness box with its
+// kernel direction: then, for every parameter, that unique ball root is the cusp.
+constexpr int kParameterBisections = 12;
+
+bool is_cusp_root_on(const BallRoot& b, const CuspRecord& c, const Parameters& q, const CaseAnalysis& a,
+                     int depth) {
+  const Box<2> m(b.unique(kM2), b.unique(kM3));
+  const CuspSystem sys{KinematicMap(q)};
+  Box<2> t;
+  try {
+    t = align(tighten<2>(sys, c.unique, a.settings().newton), m);
+  } catch (const std::exception&) {
+    return false;  // no enclosure on this piece
+  }
+  if (box_subset<2>(t, m) && kernel_angle_in(b.unique(kPhi), sys.read(t).w)) return true;
+  int widest = -1;
+  for (int i = 0; i < 7; ++i)
+    if (width(q[i]) > 0.0 && (widest < 0 || width(q[i]) > width(q[widest]))) widest = i;
+  if (depth == 0 || widest < 0) return false;
+  Parameters low = q, high = q;
+  low[widest] = Interval(lo(q[widest]), mid(q[widest]), true);
+  high[widest] = Interval(mid(q[widest]), hi(q[widest]), true);
+  return is_cusp_root_on(b, c, low, a, depth - 1) && is_cusp_root_on(b, c, high, a, depth - 1);
+}
+
 bool is_cusp_root(const BallRoot& b, const CuspRecord& c, const CaseAnalysis& a) {
   const Box<2> m(b.unique(kM2), b.unique(kM3));
   const Box<2> t = align(c.tight, m);
   if (!box_overlaps<2>(t, m)) return false;
   const IVector<2> w = a.cusp_system().read(t).w;
   if (box_subset<2>(t, m) && kernel_angle_in(b.unique(kPhi), w)) return true;
-  // The kernel direction moves with the cusp too: widen φ as well, then prove.
-  Box<4> grown = b.unique, u;
+  if (is_cusp_root_on(b, c, a.parameters(), a, kParameterBisections)) return true;
+  // The kernel direction moves with the cusp too: widen φ until it brackets the
+  // direction of w over the whole cusp box (all parameters), then prove uniqueness there.
+  Box<4> grown = b.unique;
   grown(kM2) = hull(grown(kM2), t(0));
   grown(kM3) = hull(grown(kM3), t(1));
-  grown(kPhi) = grown(kPhi) + symmetric(3.0 * width(grown(kPhi)));
-  if (!prove_by_inflation<4>(a.ball_system(), grown, BallDomain::box(), a.settings().newton, u))
-    return false;
-  return box_subset<2>(t, Box<2>(u(kM2), u(kM3))) && contains_zero(u(kR)) && kernel_angle_in(u(kPhi), w);
+  const double phi_width = width(b.unique(kPhi));
+  for (double factor : {3.0, 10.0, 30.0, 100.0}) {
+    grown(kPhi) = b.unique(kPhi) + symmetric(factor * phi_width);
+    if (!kernel_angle_in(grown(kPhi), w)) continue;
+    Box<4> u;
+    if (!prove_by_inflation<4>(a.ball_system(), grown, BallDomain::box(), a.settings().newton, u)) return false;
+    return box_subset<2>(t, Box<2>(u(kM2), u(kM3))) && contains_zero(u(kR)) && kernel_angle_in(u(kPhi), w);
+  }
+  return false;
 }
 
 bool same_node(const NodeRecord& a, const NodeRecord& b, const MapReadings& map) {
