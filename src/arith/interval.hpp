@@ -62,6 +62,13 @@ inline bool intersect(const Interval& a, const Interval& b, Interval& out) {
   return true;
 }
 
+/// Two enclosures of one real range combined: their intersection (the first if rounding
+/// made them disjoint, which exact arithmetic excludes).
+inline Interval narrower(const Interval& a, const Interval& b) {
+  Interval r;
+  return intersect(a, b, r) ? r : a;
+}
+
 inline bool contains(const Interval& x, double v) { return x.lower() <= v && v <= x.upper(); }
 inline bool contains_zero(const Interval& x) { return x.lower() <= 0.0 && 0.0 <= x.upper(); }
 inline bool subset(const Interval& a, const Interval& b) {

@@ -2,7 +2,7 @@
 
 namespace thom {
 
-CuspSystem::CuspSystem(const KinematicMap& map) {
+CuspSystem::CuspSystem(const KinematicMap& map) : sigma_is_det_(!map.det_factors()) {
   UpwardRounding up;
   const TrigPoly w1 = -map.dsigma(1);
   const TrigPoly w2 = map.dsigma(0);
@@ -45,6 +45,11 @@ CuspSystem::Reading CuspSystem::read(const Box<2>& box) const {
   r.df << bundle_.value(kDf11, h), bundle_.value(kDf12, h), bundle_.value(kDf21, h),
       bundle_.value(kDf22, h);
   r.image = IVector<2>(bundle_.value(kRho2, h), bundle_.value(kZ, h));
+  // Df·w (and det Df) also as products of the enclosures of their factors: along the
+  // singular curve these are often much tighter than the expanded polynomials. Both
+  // enclose the same real range, so their intersection does too.
+  for (int i = 0; i < 2; ++i) r.F(i) = narrower(r.F(i), r.df(i, 0) * r.w(0) + r.df(i, 1) * r.w(1));
+  if (sigma_is_det_) r.sigma = narrower(r.sigma, r.df(0, 0) * r.df(1, 1) - r.df(0, 1) * r.df(1, 0));
   return r;
 }
 

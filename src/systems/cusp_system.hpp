@@ -33,6 +33,7 @@ class CuspSystem final : public SquareSystem<2> {
   enum Poly { kF1, kF2, kJ11, kJ12, kJ21, kJ22, kSigma, kW1, kW2, kDf11, kDf12, kDf21, kDf22,
               kRho2, kZ, kCount };
   TrigBundle bundle_;
+  bool sigma_is_det_;  // σ = det Df (else σ = G, det Df = p_x·G)
 };
 
 }  // namespace thom

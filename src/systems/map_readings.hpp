@@ -25,7 +25,10 @@ class MapReadings {
  private:
   enum Poly { kRho2, kZ, kDf11, kDf12, kDf21, kDf22, kSigma, kDs2, kDs3 };
   TrigBundle all_;
-  TrigBundle cheap_;  // σ, ρ², z
+  TrigBundle cheap_;  // σ, ρ², z, Df
+  bool sigma_is_det_;  // σ = det Df (else σ = G, det Df = p_x·G)
+  Interval narrowed_sigma(const Interval& sigma, const Interval& a, const Interval& b, const Interval& c,
+                          const Interval& d) const;
 };
 
 }  // namespace thom
