@@ -6,6 +6,7 @@
 //
 // Rank 0 is the master; with one rank (or without mpirun) it searches itself.
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <iostream>
 #include <optional>
@@ -15,6 +16,7 @@
 #include <boost/mpi.hpp>
 
 #include "io/job_config.hpp"
+#include "io/minibex.hpp"
 #include "io/result_file.hpp"
 #include "mpi/master.hpp"
 #include "mpi/merge.hpp"
@@ -31,16 +33,18 @@ const char* kUsage =
     "usage: thom_mpi CONFIG [-o OUTPUT.h5] [--slice K/N] [--quiet]\n"
     "       thom_mpi --resume OUTPUT.h5 [--quiet]\n"
     "       thom_mpi --merge OUTPUT.h5 SLICE.h5...\n"
+    "       thom_mpi --export-minibex DIR CONFIG\n"
     "Finds and proves the cusps and nodes of the 3R manipulator (or sweep) of CONFIG.\n"
     "  -o FILE       result file (default: [output] file, else CONFIG's name with .h5)\n"
     "  --slice K/N   run only slice K (0..N-1) of N of a sweep's grid\n"
     "  --resume FILE continue an interrupted run from its result file\n"
     "  --merge OUT IN...  combine the slice files of one sweep\n"
-    "  --quiet       no progress lines on stderr\n";
+    "  --quiet       no progress lines on stderr\n"
+    "  --export-minibex DIR  write CONFIG's cusp and ball systems as Minibex (Ibex) files\n";
 
 struct Args {
-  enum Mode { Run, Resume, Merge, Help, Version } mode = Run;
-  std::string config, output, resume;
+  enum Mode { Run, Resume, Merge, Help, Version, ExportMinibex } mode = Run;
+  std::string config, output, resume, export_dir;
   std::vector<std::string> merge_inputs;
   std::pair<int, int> slice{0, 1};
   bool sliced = false, quiet = false;
@@ -79,6 +83,7 @@ Args parse_args(int argc, char** argv) {
     else if (s == "--slice") a.slice = parse_slice(value("--slice")), a.sliced = true;
     else if (s == "--resume") a.mode = Args::Resume, a.resume = value("--resume");
     else if (s == "--merge") a.mode = Args::Merge;
+    else if (s == "--export-minibex") a.mode = Args::ExportMinibex, a.export_dir = value("--export-minibex");
     else if (s == "--quiet" || s == "-q") a.quiet = true;
     else if (!s.empty() && s[0] == '-') throw UsageError{"unknown option '" + s + "'"};
     else pos.push_back(s);
@@ -105,12 +110,29 @@ std::string default_output(const thom::JobConfig& c) {
   return std::filesystem::path(c.path).stem().string() + ".h5";
 }
 
+// Started by an MPI launcher (mpirun, srun)? Without one, thom_mpi runs serially and
+// never initialises MPI: a singleton MPI_Init costs most of a second.
+bool launched_by_mpi() {
+  for (const char* v : {"OMPI_COMM_WORLD_SIZE", "PMIX_RANK", "PMI_RANK", "PMI_SIZE", "MPI_LOCALNRANKS"})
+    if (std::getenv(v) != nullptr) return true;
+  return false;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
-  mpi::environment env(argc, argv, mpi::threading::single);
-  mpi::communicator world;
-  const bool master = world.rank() == 0;
+  std::optional<mpi::environment> env;
+  std::optional<mpi::communicator> mpi_world;
+  if (launched_by_mpi()) {
+    env.emplace(argc, argv, mpi::threading::single);
+    mpi_world.emplace();
+  }
+  const mpi::communicator* world = mpi_world ? &*mpi_world : nullptr;
+  const bool master = !world || world->rank() == 0;
+  const int ranks = world ? world->size() : 1;
+  auto broadcast = [&](auto& value) {
+    if (world) mpi::broadcast(*world, value, 0);
+  };
 
   // Rank 0 validates everything before any file is touched; all ranks then agree.
   int status = 0;
@@ -126,6 +148,10 @@ int main(int argc, char** argv) {
         status = -1;
       } else if (args.mode == Args::Version) {
         std::cout << "thom_mpi " << THOM_VERSION << "\n";
+        status = -1;
+      } else if (args.mode == Args::ExportMinibex) {  // no search: write the systems and stop
+        for (const auto& path : thom::export_minibex(thom::load_config(args.config), args.export_dir))
+          std::cout << path << "\n";
         status = -1;
       } else if (args.mode == Args::Merge) {
         status = -2;
@@ -152,27 +178,27 @@ int main(int argc, char** argv) {
       status = 2;
     }
   }
-  mpi::broadcast(world, status, 0);
+  broadcast(status);
   if (status == -2) return master ? thom::merge_slices(args.output, args.merge_inputs) : 0;
   if (status == -1) return 0;
   if (status != 0) return status;
 
   std::string cfg_path = config.path, cfg_text = config.text;
-  mpi::broadcast(world, cfg_path, 0);
-  mpi::broadcast(world, cfg_text, 0);
+  broadcast(cfg_path);
+  broadcast(cfg_text);
   if (!master) {
     thom::install_stop_handlers();  // the master decides when the job ends
-    return thom::run_worker(world, thom::parse_config(cfg_path, cfg_text));
+    return thom::run_worker(*world, thom::parse_config(cfg_path, cfg_text));
   }
 
   thom::install_stop_handlers();
   if (resumed && resumed->status == "complete") {
     std::cerr << "thom_mpi: " << output << " is complete; nothing to resume\n";
     thom::print_summary(std::cout, *resumed, output);
-    for (int i = 1; i < world.size(); ++i) {
+    for (int i = 1; i < ranks; ++i) {
       thom::protocol::Hello h;
-      world.recv(i, thom::protocol::kHello, h);
-      world.send(i, thom::protocol::kStop);
+      world->recv(i, thom::protocol::kHello, h);
+      world->send(i, thom::protocol::kStop);
     }
     return 0;
   }

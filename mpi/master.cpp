@@ -48,15 +48,15 @@ struct WorkerState {
 
 }  // namespace
 
-Master::Master(const mpi::communicator& world, JobState& job, MasterOptions options)
+Master::Master(const mpi::communicator* world, JobState& job, MasterOptions options)
     : world_(world), job_(job), options_(std::move(options)) {
-  balance_.ranks.resize(world_.size());
+  balance_.ranks.resize(ranks());
 }
 
 double Master::elapsed() const { return now_seconds() - start_; }
 
 void Master::write(const std::string& status) {
-  record_ = job_.snapshot(status, elapsed(), world_.size(), balance_);
+  record_ = job_.snapshot(status, elapsed(), ranks(), balance_);
   write_run_file(options_.output, record_);
   last_write_ = now_seconds();
 }
@@ -76,7 +76,7 @@ int Master::interrupted(int signal, const std::string& why) {
 int Master::run() {
   start_ = now_seconds();
   write("running");
-  return world_.size() == 1 ? run_serial() : run_distributed();
+  return ranks() == 1 ? run_serial() : run_distributed();
 }
 
 int Master::run_serial() {
@@ -107,7 +107,7 @@ int Master::run_serial() {
 
 int Master::run_distributed() {
   ProgressReporter progress(options_.quiet);
-  const int n = world_.size();
+  const int n = world_->size();
   std::vector<WorkerState> w(n);
   const double t0 = now_seconds();
   for (int i = 1; i < n; ++i) w[i].last_heard = w[i].idle_since = t0;
@@ -126,7 +126,7 @@ int Master::run_distributed() {
 
   while (true) {
     bool got = false;
-    while (auto st = world_.iprobe(mpi::any_source, mpi::any_tag)) {
+    while (auto st = world_->iprobe(mpi::any_source, mpi::any_tag)) {
       got = true;
       const int src = st->source();
       WorkerState& ws = w[src];
@@ -135,7 +135,7 @@ int Master::run_distributed() {
       switch (st->tag()) {
         case protocol::kHello: {
           protocol::Hello h;
-          world_.recv(src, protocol::kHello, h);
+          world_->recv(src, protocol::kHello, h);
           ws.pid = h.pid;
           ws.host = h.host;
           ws.idle = true;
@@ -144,7 +144,7 @@ int Master::run_distributed() {
         }
         case protocol::kResult: {
           ItemResult r;
-          world_.recv(src, protocol::kResult, r);
+          world_->recv(src, protocol::kResult, r);
           balance_.ranks[src].boxes += r.stats.boxes;
           balance_.ranks[src].busy_seconds += r.seconds;
           ++balance_.ranks[src].items;
@@ -157,7 +157,7 @@ int Master::run_distributed() {
         }
         case protocol::kDonation: {
           protocol::Donation d;
-          world_.recv(src, protocol::kDonation, d);
+          world_->recv(src, protocol::kDonation, d);
           ws.asked = false;
           --asks_outstanding;
           if (!d.given.empty() && ws.item) {
@@ -174,13 +174,13 @@ int Master::run_distributed() {
         }
         case protocol::kProgress: {
           protocol::Progress p;
-          world_.recv(src, protocol::kProgress, p);
+          world_->recv(src, protocol::kProgress, p);
           ws.live_boxes = p.boxes;
           ws.pending = p.pending;
           break;
         }
         default:
-          world_.recv(src, st->tag());
+          world_->recv(src, st->tag());
       }
     }
 
@@ -189,7 +189,7 @@ int Master::run_distributed() {
     for (int i = 1; i < n && job_.has_queued(); ++i) {
       if (!w[i].idle) continue;
       const WorkItem item = job_.pop();
-      world_.send(i, protocol::kItem, protocol::Item{item, job_.cell_params(item.cell)});
+      world_->send(i, protocol::kItem, protocol::Item{item, job_.cell_params(item.cell)});
       balance_.ranks[i].idle_seconds += t - w[i].idle_since;
       w[i].idle = false;
       w[i].item = item.id;
@@ -207,7 +207,7 @@ int Master::run_distributed() {
           if (best < 0 || c.item_since < w[best].item_since) best = i;
         }
         if (best < 0) break;
-        world_.send(best, protocol::kDonateAsk);
+        world_->send(best, protocol::kDonateAsk);
         w[best].asked = true;
         w[best].item_since = t;  // rotate among busy workers
         ++asks_outstanding;
@@ -222,7 +222,7 @@ int Master::run_distributed() {
       const std::string gone = gone_workers();
       if (!gone.empty()) why += "; worker " + gone + " died";
       const int code = interrupted(sig, why);
-      world_.abort(code);
+      world_->abort(code);
     }
     for (int i = 1; i < n; ++i) {
       if (!w[i].item || t - w[i].last_heard < options_.worker_timeout) continue;
@@ -230,7 +230,7 @@ int Master::run_distributed() {
       const std::string state = process_gone(w[i].pid) ? "died" : "stopped responding";
       const int code = interrupted(0, "worker rank " + std::to_string(i) + " (pid " + std::to_string(w[i].pid) +
                                           " on " + w[i].host + ") " + state);
-      world_.abort(code);
+      world_->abort(code);
     }
     maybe_write();
     if (t - last_progress > 0.5) {
@@ -244,7 +244,7 @@ int Master::run_distributed() {
   const double t = now_seconds();
   for (int i = 1; i < n; ++i) {
     if (w[i].idle) balance_.ranks[i].idle_seconds += t - w[i].idle_since;
-    world_.send(i, protocol::kStop);
+    world_->send(i, protocol::kStop);
   }
   progress.finish();
   write("complete");

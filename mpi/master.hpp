@@ -19,7 +19,8 @@ struct MasterOptions {
 
 class Master {
  public:
-  Master(const boost::mpi::communicator& world, JobState& job, MasterOptions options);
+  /// `world` null: a serial run without MPI (thom_mpi started without mpirun).
+  Master(const boost::mpi::communicator* world, JobState& job, MasterOptions options);
   /// Runs the job; the exit status (0: complete).
   int run();
   /// The record last written.
@@ -33,7 +34,8 @@ class Master {
   double elapsed() const;
   int interrupted(int signal, const std::string& why);
 
-  const boost::mpi::communicator& world_;
+  const boost::mpi::communicator* world_;
+  int ranks() const { return world_ ? world_->size() : 1; }
   JobState& job_;
   MasterOptions options_;
   Balance balance_;
