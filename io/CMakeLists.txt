@@ -25,6 +25,7 @@ add_library(thom_io STATIC
   result_writer.cpp
   result_reader.cpp
   check_writable.cpp
+  minibex.cpp
 )
 # Headers are included as "io/<name>.hpp".
 target_include_directories(thom_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)

@@ -1,0 +1,64 @@
+"""thom_report: figures and tables of one thom result file.
+
+Bad input is reported as one line 'thom_report: FILE: reason' with exit status 2.
+"""
+
+import argparse
+import os
+import sys
+
+from . import figures, sweep_map, tables
+from .h5file import ThomFileError, load
+
+PROG = "thom_report"
+
+
+def report(path, out_dir):
+    """Writes every figure and table of `path` into out_dir; returns the paths."""
+    result = load(path)
+    stem = os.path.join(out_dir, result.name)
+    written = []
+    if result.is_sweep:
+        written += figures.save(sweep_map.sweep_figure(result), f"{stem}_sweep_map")
+        written += sweep_map.region_table(result).write(f"{stem}_regions")
+    else:
+        written += figures.save(figures.case_figure(result), f"{stem}_fig2")
+    written += tables.summary_table(result).write(f"{stem}_table2")
+    roots = tables.roots_table(result)
+    written += _write_text(f"{stem}_roots.md", tables.roots_markdown(roots))
+    written += _write_text(f"{stem}_roots.csv", roots.to_csv())
+    return written
+
+
+def _write_text(path, text):
+    with open(path, "w", encoding="utf-8", newline="") as f:
+        f.write(text)
+    return [path]
+
+
+def main(argv=None):
+    parser = argparse.ArgumentParser(
+        prog=PROG, description="Fig. 2, Table-2-like tables and sweep maps of a thom result file.")
+    parser.add_argument("file", metavar="OUTPUT.h5", help="result file written by thom_mpi")
+    parser.add_argument("-o", dest="out_dir", metavar="DIR", default=".",
+                        help="folder for the figures and tables (default: current folder)")
+    args = parser.parse_args(argv)
+    try:
+        os.makedirs(args.out_dir, exist_ok=True)
+    except OSError as e:
+        return _fail(args.out_dir, f"cannot create output folder ({e.strerror or e})")
+    try:
+        for path in report(args.file, args.out_dir):
+            print(path)
+    except ThomFileError as e:
+        return _fail(e.path, e.reason)
+    except OSError as e:  # writing the outputs
+        return _fail(e.filename or args.out_dir, f"cannot write ({e.strerror or e})")
+    except Exception as e:  # a bug of this tool, still reported on one line
+        return _fail(args.file, f"internal error: {type(e).__name__}: {' '.join(str(e).split())}", 1)
+    return 0
+
+
+def _fail(path, reason, status=2):
+    print(f"{PROG}: {path}: {reason}", file=sys.stderr)
+    return status

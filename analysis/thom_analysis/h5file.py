@@ -1,0 +1,251 @@
+"""Loading and validating a thom result file (io/FORMAT.md is the contract).
+
+Everything that can go wrong with the input — missing file, not HDF5, damaged HDF5,
+not a thom file, missing or malformed datasets — becomes one ThomFileError whose text
+is a single line, so the command line tool can report it without a traceback.
+"""
+
+import configparser
+import os
+from types import SimpleNamespace
+
+import h5py
+import numpy as np
+
+FORMAT = "thom-1"
+PARAMETER_NAMES = ("d2", "d3", "d4", "r2", "r3", "beta2", "beta3")
+DEFAULT_JOINT_BOX = ((-3.1415, 3.1415), (-3.1415, 3.1415))
+
+# Datasets this tool reads: group -> name -> shape after the first (row) axis.
+# A trailing 2 is the (lo, hi) axis of a box.
+CASE_DATASETS = {
+    "cusps": {"joint": (2, 2), "workspace": (2, 2), "cell": ()},
+    "nodes": {"joint": (2, 2, 2), "workspace": (2, 2), "ball": (4, 2), "proof": (), "cell": ()},
+    "internal_motion": {"joint": (2, 2), "line": (2,), "cell": ()},
+    "indeterminate": {"cusp": (2, 2), "cusp_reason": (), "cusp_cell": (),
+                      "node": (4, 2), "node_reason": (), "node_cell": (),
+                      "pair": (4, 2), "pair_reason": (), "pair_cell": ()},
+    "singular_set": {"joint": (2, 2), "workspace": (2, 2), "cell": ()},
+}
+SWEEP_DATASETS = {
+    "sweep": {"params": None, "full_params": (7, 2), "cusps": (), "nodes": (),
+              "internal_motion": (), "status": (), "seconds": (), "parent": (),
+              "depth": ()},
+}
+# Root attributes the tables need; the others (version, boxes, ...) are shown if present.
+REQUIRED_ATTRIBUTES = ("status", "ranks", "wall_seconds", "cusp_seconds", "node_seconds",
+                       "cusps_proved", "nodes_proved", "cusp_precision", "node_precision",
+                       "sweep")
+
+# /sweep/status values.
+PROVED, BOUNDARY, UNDECIDED, REFINED = 0, 1, 2, 3
+
+
+class ThomFileError(Exception):
+    """A result file that cannot be used; str() is 'PATH: reason' on one line."""
+
+    def __init__(self, path, reason):
+        super().__init__(f"{path}: {reason}")
+        self.path = path
+        self.reason = reason
+
+
+class ThomResult:
+    """A loaded result file. Groups are namespaces of numpy arrays, e.g. `cusps.joint`
+    [N,2,2]; `attrs` holds the root attributes (strings decoded)."""
+
+    def __init__(self, path, attrs, parameters, groups, sweep):
+        self.path = path
+        self.attrs = attrs
+        self.parameters = parameters  # [7,2]
+        self.cusps = groups["cusps"]
+        self.nodes = groups["nodes"]
+        self.internal_motion = groups["internal_motion"]
+        self.indeterminate = groups["indeterminate"]
+        self.singular_set = groups["singular_set"]
+        self.sweep = sweep  # None for a single case
+
+    @property
+    def name(self):
+        return os.path.splitext(os.path.basename(self.path))[0]
+
+    @property
+    def is_sweep(self):
+        return self.sweep is not None
+
+    @property
+    def config_text(self):
+        return self.attrs.get("config", "")
+
+    def parameter(self, name):
+        """The (lo, hi) interval of one manipulator parameter."""
+        return tuple(self.parameters[PARAMETER_NAMES.index(name)])
+
+    def joint_box(self):
+        """J from the config text ([search] theta2/theta3), or the format's default."""
+        search = _config_section(self.config_text, "search")
+        box = []
+        for key, default in zip(("theta2", "theta3"), DEFAULT_JOINT_BOX):
+            box.append(_parse_interval(search.get(key)) or default)
+        return tuple(box)
+
+    def singular_set_precision(self):
+        value = _config_section(self.config_text, "search").get("singular_set_precision")
+        try:
+            return float(value) if value is not None else None
+        except ValueError:
+            return None
+
+
+def load(path):
+    """Reads and validates `path`; raises ThomFileError."""
+    if not os.path.exists(path):
+        raise ThomFileError(path, "no such file")
+    if os.path.isdir(path):
+        raise ThomFileError(path, "is a directory, not a result file")
+    try:
+        with open(path, "rb") as f:
+            f.read(1)
+    except OSError as e:
+        raise ThomFileError(path, f"cannot read ({e.strerror or e})")
+    try:
+        is_hdf5 = h5py.is_hdf5(path)
+    except Exception:  # h5py raises assorted errors on unreadable superblocks
+        is_hdf5 = False
+    if not is_hdf5:
+        raise ThomFileError(path, "not an HDF5 file")
+    try:
+        with h5py.File(path, "r") as f:
+            return _read(path, f)
+    except ThomFileError:
+        raise
+    except Exception as e:  # truncated or corrupted: HDF5 reports it in many ways
+        raise ThomFileError(path, f"damaged HDF5 file ({_one_line(e)})")
+
+
+def _read(path, f):
+    attrs = {k: _decode(v) for k, v in f.attrs.items()}
+    fmt = attrs.get("format")
+    if fmt is None:
+        raise ThomFileError(path, f"not a thom result file (no 'format' attribute, expected '{FORMAT}')")
+    if fmt != FORMAT:
+        raise ThomFileError(path, f"unsupported format '{fmt}' (this tool reads '{FORMAT}')")
+    for key in REQUIRED_ATTRIBUTES:
+        if key not in attrs:
+            raise ThomFileError(path, f"missing root attribute '{key}'")
+    parameters = _dataset(path, f, "/parameters", (2,), rows=7)
+    _check_boxes(path, "/parameters", parameters)
+    groups = {g: _group(path, f, g, spec) for g, spec in CASE_DATASETS.items()}
+    sweep = _read_sweep(path, f) if int(attrs["sweep"]) == 1 else None
+    cells = len(sweep.status) if sweep is not None else 1
+    _check_cells(path, groups, cells)
+    return ThomResult(path, attrs, parameters, groups, sweep)
+
+
+def _read_sweep(path, f):
+    sweep = _group(path, f, "sweep", SWEEP_DATASETS["sweep"])
+    params = sweep.params
+    if params.ndim != 3 or params.shape[2] != 2 or params.shape[1] < 1:
+        raise ThomFileError(path, f"dataset /sweep/params has shape {params.shape}, expected (C, P, 2)")
+    cells = params.shape[0]
+    for name, value in vars(sweep).items():
+        if len(value) != cells:
+            raise ThomFileError(path, f"dataset /sweep/{name} has {len(value)} rows, /sweep/params has {cells}")
+    names = _decode(f["/sweep/params"].attrs.get("names", ""))
+    sweep.names = [n.strip() for n in str(names).split(",") if n.strip()]
+    if len(sweep.names) != params.shape[1]:
+        raise ThomFileError(path, f"attribute names of /sweep/params ('{names}') does not name its {params.shape[1]} parameters")
+    if not np.isin(sweep.status, (PROVED, BOUNDARY, UNDECIDED, REFINED)).all():
+        raise ThomFileError(path, "dataset /sweep/status holds a value other than 0, 1, 2, 3")
+    return sweep
+
+
+def _group(path, f, group, spec):
+    arrays = {}
+    for name, shape in spec.items():
+        full = f"/{group}/{name}"
+        arrays[name] = _dataset(path, f, full, shape)
+        if shape and shape[-1] == 2 and arrays[name].dtype.kind == "f":
+            _check_boxes(path, full, arrays[name])
+    return SimpleNamespace(**arrays)
+
+
+def _dataset(path, f, name, shape, rows=None):
+    obj = f.get(name)
+    if obj is None:
+        raise ThomFileError(path, f"missing dataset {name}")
+    if not isinstance(obj, h5py.Dataset):
+        raise ThomFileError(path, f"{name} is not a dataset")
+    data = obj[()]
+    if shape is not None:
+        if data.ndim != 1 + len(shape) or tuple(data.shape[1:]) != tuple(shape) or \
+                (rows is not None and data.shape[0] != rows):
+            want = ", ".join(["N" if rows is None else str(rows)] + [str(s) for s in shape])
+            raise ThomFileError(path, f"dataset {name} has shape {data.shape}, expected ({want})")
+    if data.dtype.kind not in "fiu":
+        raise ThomFileError(path, f"dataset {name} is not numeric ({data.dtype})")
+    return data
+
+
+def _check_boxes(path, name, boxes):
+    if boxes.size and not np.isfinite(boxes).all():
+        raise ThomFileError(path, f"dataset {name} holds a value that is not finite")
+    if boxes.size and not (boxes[..., 0] <= boxes[..., 1]).all():
+        raise ThomFileError(path, f"dataset {name} holds an interval with lo > hi")
+
+
+def _check_cells(path, groups, cells):
+    for g, name in (("cusps", "cell"), ("nodes", "cell"), ("internal_motion", "cell"),
+                    ("indeterminate", "cusp_cell"), ("indeterminate", "node_cell"),
+                    ("indeterminate", "pair_cell"),
+                    ("singular_set", "cell")):
+        index = getattr(groups[g], name)
+        if index.size and (index.min() < 0 or index.max() >= cells):
+            raise ThomFileError(path, f"dataset /{g}/{name} refers to a cell outside 0..{cells - 1}")
+    # Columns of one group describe the same rows.
+    for g, spec in CASE_DATASETS.items():
+        for prefix in ("cusp", "node", "pair") if g == "indeterminate" else ("",):
+            names = [n for n in spec if n.startswith(prefix)]
+            lengths = {n: len(getattr(groups[g], n)) for n in names}
+            if len(set(lengths.values())) > 1:
+                raise ThomFileError(path, f"datasets of /{g} have different row counts {lengths}")
+
+
+def _decode(value):
+    if isinstance(value, (bytes, np.bytes_)):
+        return value.decode("utf-8", "replace")
+    if isinstance(value, np.ndarray) and value.shape == ():
+        return _decode(value[()])
+    if isinstance(value, np.generic):
+        return value.item()
+    return value
+
+
+def _one_line(error):
+    text = " ".join(str(error).split())
+    return text or type(error).__name__
+
+
+def _config_section(text, section):
+    parser = configparser.ConfigParser(inline_comment_prefixes=("#", ";"),
+                                       comment_prefixes=("#", ";"), strict=False,
+                                       interpolation=None)
+    try:
+        parser.read_string(text or "")
+    except configparser.Error:
+        return {}
+    return dict(parser[section]) if parser.has_section(section) else {}
+
+
+def _parse_interval(text):
+    if not text:
+        return None
+    text = text.strip()
+    try:
+        if text.startswith("[") and text.endswith("]"):
+            lo, hi = (float(x) for x in text[1:-1].split(","))
+            return (lo, hi)
+        x = float(text)
+        return (x, x)
+    except ValueError:
+        return None

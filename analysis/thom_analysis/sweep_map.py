@@ -1,0 +1,121 @@
+"""Classification map of a parameter sweep: the leaf cells of the refinement tree (status
+not 'refined') over the first two swept parameters, coloured by their proved
+(cusps, nodes) pair; boundary and undecided cells hatched, internal-motion cells marked.
+One swept parameter gives a 1-D strip."""
+
+import numpy as np
+from matplotlib.collections import PatchCollection
+from matplotlib.figure import Figure
+from matplotlib.lines import Line2D
+from matplotlib.patches import Patch, Rectangle
+
+from . import notation
+from .h5file import BOUNDARY, PROVED, REFINED, UNDECIDED
+from .tables import Table
+
+GIDS = {PROVED: "sweep-cells-proved", BOUNDARY: "sweep-cells-boundary",
+        UNDECIDED: "sweep-cells-undecided", "internal_motion": "sweep-internal-motion"}
+HATCH = {BOUNDARY: "////", UNDECIDED: "xx"}
+STATUS_NAME = {PROVED: "proved", BOUNDARY: "boundary", UNDECIDED: "undecided"}
+
+
+def leaves(sweep):
+    """Indices of the cells that carry an answer."""
+    return np.flatnonzero(sweep.status != REFINED)
+
+
+def measure(sweep, cells):
+    """Length/area/volume of cells over all swept parameters."""
+    widths = sweep.params[cells, :, 1] - sweep.params[cells, :, 0]
+    return widths.prod(axis=1)
+
+
+def measure_name(sweep):
+    return {1: "length", 2: "area"}.get(sweep.params.shape[1], "volume")
+
+
+def classes(sweep):
+    """Sorted distinct (cusps, nodes) pairs of the proved leaf cells."""
+    cells = leaves(sweep)
+    cells = cells[sweep.status[cells] == PROVED]
+    return sorted({(int(sweep.cusps[c]), int(sweep.nodes[c])) for c in cells})
+
+
+def class_colors(pairs):
+    import matplotlib  # colormaps only; no backend needed
+    cmap = matplotlib.colormaps["tab10" if len(pairs) <= 10 else "tab20"]
+    return {pair: cmap(i % cmap.N) for i, pair in enumerate(pairs)}
+
+
+def sweep_figure(result):
+    sweep = result.sweep
+    one_d = sweep.params.shape[1] == 1
+    fig = Figure(figsize=(9.0, 3.4) if one_d else (8.0, 7.0), layout="constrained")
+    ax = fig.subplots()
+    cells = leaves(sweep)
+    x = sweep.params[:, 0]
+    y = sweep.params[:, 1] if not one_d else np.tile([0.0, 1.0], (len(x), 1))
+    colors = class_colors(classes(sweep))
+    handles = []
+    for status in (PROVED, BOUNDARY, UNDECIDED):
+        chosen = cells[sweep.status[cells] == status]
+        rects = [Rectangle((x[c, 0], y[c, 0]), x[c, 1] - x[c, 0], y[c, 1] - y[c, 0])
+                 for c in chosen]
+        if status == PROVED:
+            faces = [colors[(int(sweep.cusps[c]), int(sweep.nodes[c]))] for c in chosen]
+            coll = PatchCollection(rects, facecolors=faces, edgecolors="0.25",
+                                   linewidths=0.4, gid=GIDS[status])
+        else:
+            coll = PatchCollection(rects, facecolors="0.92", edgecolors="0.35",
+                                   linewidths=0.4, hatch=HATCH[status], gid=GIDS[status])
+            if len(chosen):
+                handles.append(Patch(facecolor="0.92", edgecolor="0.35", hatch=HATCH[status],
+                                     label=f"{STATUS_NAME[status]}: not proved ({len(chosen)})"))
+        ax.add_collection(coll)
+    proved = [(int(sweep.cusps[c]), int(sweep.nodes[c])) for c in cells
+              if sweep.status[c] == PROVED]
+    handles = [Patch(facecolor=color, edgecolor="0.25",
+                     label=f"{pair[0]} cusps, {pair[1]} nodes ({proved.count(pair)} cells)")
+               for pair, color in colors.items()] + handles
+    moving = cells[sweep.internal_motion[cells] == 1]
+    ax.plot(x[moving].mean(axis=1), y[moving].mean(axis=1), "o", markersize=5,
+            markerfacecolor="white", markeredgecolor="black", linestyle="none",
+            gid=GIDS["internal_motion"])
+    if len(moving):
+        handles.append(Line2D([], [], marker="o", markerfacecolor="white",
+                              markeredgecolor="black", linestyle="none",
+                              label=f"internal motion ({len(moving)} cells)"))
+    ax.set_xlim(x[cells].min(), x[cells].max())
+    ax.set_ylim(y[cells].min(), y[cells].max())
+    ax.set_xlabel(notation.symbol(sweep.names[0]))
+    if one_d:
+        ax.set_yticks([])
+    else:
+        ax.set_ylabel(notation.symbol(sweep.names[1]))
+    fixed = notation.parameters_title(sweep.full_params[0], skip=sweep.names)
+    ax.set_title(f"cusps and nodes over {len(cells)} cells;  {fixed}", fontsize=11)
+    ax.legend(handles=handles, loc="upper left", bbox_to_anchor=(1.01, 1.0), fontsize=9,
+              frameon=False)
+    return fig
+
+
+def region_table(result):
+    """Per (cusps, nodes, internal motion) class of proved leaf cells: cells and total
+    measure; boundary and undecided cells summed on rows of their own."""
+    sweep = result.sweep
+    cells = leaves(sweep)
+    size = dict(zip(cells, measure(sweep, cells)))
+    groups = {}
+    for c in cells:
+        status = int(sweep.status[c])
+        if status == PROVED:
+            key = (0, int(sweep.cusps[c]), int(sweep.nodes[c]), bool(sweep.internal_motion[c]))
+        else:
+            key = (status, None, None, None)
+        count, total = groups.get(key, (0, 0.0))
+        groups[key] = (count + 1, total + float(size[c]))
+    order = sorted(groups, key=lambda k: (k[0], k[1] or 0, k[2] or 0, bool(k[3])))
+    rows = [[k[1], k[2], k[3], STATUS_NAME[k[0]], *groups[k]] for k in order]
+    columns = ["cusps", "nodes", "internal motion", "status", "cells", measure_name(sweep)]
+    names = ", ".join(sweep.names)
+    return Table(columns, rows, title=f"{result.name}: regions over ({names})")
