@@ -124,6 +124,8 @@ void JobState::finish_cell(int cell) {
   CellState& s = cells_[cell].state;
   s.report = s.collected.resolve(a);
   s.internal_motion = a.internal_motion();
+  if (config_.singular_set_precision > 0.0)
+    s.singular_set = singular_set_boxes(a.readings(), config_.singular_set_precision);
   s.complete = true;
   s.seconds = s.report.cusp_seconds + s.report.node_seconds;
   s.collected = CaseCollector();  // the report holds what is kept

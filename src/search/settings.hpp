@@ -18,7 +18,7 @@ struct SearchSettings {
   int node_split_r = 1;
   int node_split_phi = 2;
   int pair_split = 4;
-  int cover_depth = 9;            // singular-set covering with leaves of side 2π/2^depth             // work items per axis of the far-pair domain J × J
+  int cover_depth = 9;            // singular-set covering with leaves of side 2π/2^depth
   bool search_cusps = true;
   bool search_nodes = true;
 

@@ -97,4 +97,10 @@ std::vector<Box<2>> SingularCover::leaf_images() const {
   return out;
 }
 
+std::vector<Box<2>> singular_set_boxes(const MapReadings& map, double precision) {
+  int depth = 0;
+  while (depth < 14 && 6.283185307179586 / std::ldexp(1.0, depth) > precision) ++depth;
+  return SingularCover(map, depth).leaves();
+}
+
 }  // namespace thom

@@ -47,4 +47,8 @@ class SingularCover {
   double leaf_size_;
 };
 
+/// Boxes of side at most `precision` (at least 2π/2^14) covering the singular set of
+/// the torus: outside them σ ≠ 0 is proved. The output's /singular_set.
+std::vector<Box<2>> singular_set_boxes(const MapReadings& map, double precision);
+
 }  // namespace thom

@@ -32,7 +32,8 @@ d4 = [0.69, 0.71] / 2
 def case_config(case, extra_search=""):
     """A paper case with its [output] line dropped and `extra_search` added to [search]."""
     with open(os.path.join(CASES, f"case_{case}.cfg"), encoding="utf-8") as f:
-        lines = [l for l in f if not l.startswith("file")]
+        # The test sets its own singular-set precision (the case files set one too).
+        lines = [l for l in f if not l.startswith(("file", "singular_set_precision"))]
     text = "".join(lines)
     return text.replace("[search]\n", f"[search]\n{extra_search}", 1)
 
