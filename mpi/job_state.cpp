@@ -21,7 +21,7 @@ JobState::JobState(const JobConfig& config, std::pair<int, int> slice) : config_
   } else {
     add_cell(config_.manipulator, -1, 0);
   }
-  for (std::size_t c = 0; c < cells_.size(); ++c) queue_items(static_cast<int>(c));
+  fill_queue();
 }
 
 JobState::JobState(const JobConfig& config, RunRecord resumed) : config_(config) {
@@ -36,10 +36,19 @@ JobState::JobState(const JobConfig& config, RunRecord resumed) : config_(config)
     if (w.cell < 0 || w.cell >= static_cast<std::int32_t>(cells_.size()) || cells_[w.cell].state.complete)
       throw std::runtime_error("checkpoint: an outstanding item refers to no open cell");
     ++cells_[w.cell].open_items;
+    cells_[w.cell].queued = true;
     queue_.push_back(std::move(w));
   }
-  for (std::size_t c = 0; c < cells_.size(); ++c)
-    if (!cells_[c].state.complete && cells_[c].open_items == 0) finish_cell(static_cast<int>(c));
+  // An open cell without outstanding items was never queued (a cell is finished as soon
+  // as its last item is in): fill_queue makes its items.
+  fill_queue();
+}
+
+void JobState::fill_queue() {
+  while (queue_.size() < kLowWater && next_unqueued_ < cells_.size()) {
+    const int c = static_cast<int>(next_unqueued_++);
+    if (!cells_[c].queued && !cells_[c].state.complete) queue_items(c);
+  }
 }
 
 void JobState::add_cell(const Parameters& p, std::int32_t parent, std::int32_t depth) {
@@ -57,6 +66,7 @@ CaseAnalysis& JobState::analysis(int cell) {
 }
 
 void JobState::queue_items(int cell) {
+  cells_[cell].queued = true;
   CaseAnalysis& a = analysis(cell);
   cells_[cell].state.internal_motion = a.internal_motion();
   for (WorkItem& w : a.initial_items(cell, next_id_)) {

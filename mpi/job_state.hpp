@@ -26,7 +26,12 @@ class JobState {
   const JobConfig& config() const { return config_; }
   const Parameters& cell_params(int cell) const { return cells_.at(cell).state.params; }
 
-  bool has_queued() const { return !queue_.empty(); }
+  /// Items wait in the queue; cells are queued (their analysis built) only as the queue
+  /// runs low, so a sweep of thousands of cells holds few analyses at a time.
+  bool has_queued() {
+    fill_queue();
+    return !queue_.empty();
+  }
   /// Next item (it becomes running).
   WorkItem pop();
   /// Puts a running item back at the front of the queue (its worker is gone).
@@ -39,7 +44,10 @@ class JobState {
   std::uint64_t split(std::uint64_t id, const ItemResult& partial, std::vector<FlatBox> given,
                       std::vector<FlatBox> kept);
 
-  bool finished() const { return queue_.empty() && running_.empty(); }
+  bool finished() {
+    fill_queue();
+    return queue_.empty() && running_.empty();
+  }
 
   /// Totals over all cells so far (for progress lines).
   struct Progress {
@@ -65,7 +73,12 @@ class JobState {
     CellState state;
     std::unique_ptr<CaseAnalysis> analysis;
     std::uint64_t open_items = 0;  // queued + running
+    bool queued = false;           // its initial items were made
   };
+  /// Queue cells in order until the queue holds kLowWater items or no cell is left.
+  void fill_queue();
+  static constexpr std::size_t kLowWater = 256;
+  std::size_t next_unqueued_ = 0;
   void add_cell(const Parameters& p, std::int32_t parent, std::int32_t depth);
   void queue_items(int cell);
   void close_item(int cell);
