@@ -70,6 +70,8 @@ std::string shape_text(const std::vector<hsize_t>& d, bool first_free) {
 Handle create_file(const std::string& path) {
   Handle fapl = check(H5Pcreate(H5P_FILE_ACCESS), "property list");
   H5Pset_fclose_degree(fapl.get(), H5F_CLOSE_SEMI);
+  // The 1.8 file format at least: its object headers carry checksums.
+  H5Pset_libver_bounds(fapl.get(), H5F_LIBVER_V18, H5F_LIBVER_LATEST);
   return check(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl.get()), "cannot create " + path);
 }
 
@@ -107,6 +109,8 @@ void write_table(hid_t file, const std::string& path, const Table<T>& t) {
   Handle dcpl = check(H5Pcreate(H5P_DATASET_CREATE), "property list");
   if (H5Pset_chunk(dcpl.get(), static_cast<int>(chunk.size()), chunk.data()) < 0)
     write_failed("chunks of " + path);
+  // A checksum per chunk: damaged numbers fail to read instead of being resumed from.
+  if (H5Pset_fletcher32(dcpl.get()) < 0) write_failed("checksum of " + path);
   Handle lcpl = parents_property();
   Handle d = check(H5Dcreate2(file, path.c_str(), Type<T>::stored(), space.get(), lcpl.get(), dcpl.get(),
                               H5P_DEFAULT),

@@ -5,6 +5,7 @@
 
 #include <cerrno>
 #include <cstring>
+#include <set>
 
 #include "io/result_file.hpp"
 #include "io/result_layout.hpp"
@@ -121,7 +122,15 @@ class Reader {
     ItemColumns items;
     items.read(f_, "/checkpoint");
     run_.outstanding = items.all();
-    for (const WorkItem& w : run_.outstanding) cell(w.cell, "/checkpoint/items");
+    // Work for a finished cell, or an id given twice, would be counted twice on resume.
+    std::set<std::uint64_t> ids;
+    for (const WorkItem& w : run_.outstanding) {
+      if (cell(w.cell, "/checkpoint/items").complete)
+        throw h5::LayoutError("'/checkpoint/items' holds work for cell " + std::to_string(w.cell) + ", which is complete");
+      if (w.id >= run_.next_item_id || !ids.insert(w.id).second)
+        throw h5::LayoutError("'/checkpoint/items' holds item id " + std::to_string(w.id) +
+                              " twice or not below next_item_id");
+    }
 
     // The raw results of incomplete cells: the scalars first, then the lists.
     CollectorColumns raw;
