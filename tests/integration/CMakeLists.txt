@@ -11,3 +11,21 @@ foreach(case a b c d e f)
             ${CMAKE_CURRENT_BINARY_DIR}/table1_${case})
   set_tests_properties(table1_case_${case} PROPERTIES TIMEOUT 900 LABELS integration)
 endforeach()
+
+# ---- Checkpoint and resume (resume/): SIGKILL of the whole job at several moments then
+# --resume, equal to an uninterrupted run; damaged or foreign files given to --resume;
+# a worker killed mid-run. Each script bounds every job it starts with its own timeout.
+set(THOM_RESUME_DIR ${CMAKE_CURRENT_SOURCE_DIR}/resume)
+add_test(NAME resume_after_kill
+  COMMAND /usr/bin/python3 ${THOM_RESUME_DIR}/resume_test.py $<TARGET_FILE:thom_mpi> ${MPIEXEC_EXECUTABLE}
+          ${PROJECT_SOURCE_DIR}/jobs/cases/case_e.cfg ${THOM_RESUME_DIR}/resume_sweep.cfg
+          ${CMAKE_CURRENT_BINARY_DIR}/resume_after_kill)
+add_test(NAME resume_bad_files
+  COMMAND /usr/bin/python3 ${THOM_RESUME_DIR}/resume_errors_test.py $<TARGET_FILE:thom_mpi> ${MPIEXEC_EXECUTABLE}
+          ${THOM_RESUME_DIR}/resume_sweep.cfg ${CMAKE_CURRENT_BINARY_DIR}/resume_bad_files)
+add_test(NAME resume_worker_death
+  COMMAND /usr/bin/python3 ${THOM_RESUME_DIR}/worker_death_test.py $<TARGET_FILE:thom_mpi> ${MPIEXEC_EXECUTABLE}
+          ${THOM_RESUME_DIR}/resume_sweep.cfg ${CMAKE_CURRENT_BINARY_DIR}/resume_worker_death)
+set_tests_properties(resume_after_kill resume_bad_files resume_worker_death PROPERTIES
+  TIMEOUT 300 LABELS "integration;resume")
+# ---- end of checkpoint and resume

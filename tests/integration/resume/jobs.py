@@ -1,0 +1,106 @@
+"""Running thom_mpi jobs that the resume tests interrupt: each job in its own session so
+that the whole job (mpirun and every rank) can be killed at once and its end checked;
+the progress of a job read back from its result file while it runs."""
+import os
+import re
+import signal
+import subprocess
+import time
+
+import h5py
+
+# The result file is replaced by rename while we read it; never lock it.
+os.environ["HDF5_USE_FILE_LOCKING"] = "FALSE"
+if os.getuid() == 0:
+    os.environ.update(OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
+
+
+class TestFailure(Exception):
+    pass
+
+
+def start(mpiexec, ranks, args, log_path):
+    """mpirun -np RANKS ARGS in a new session (its id is the returned process's pid)."""
+    cmd = [mpiexec, "--oversubscribe", "-np", str(ranks)] + args
+    log = open(log_path, "w")
+    return subprocess.Popen(cmd, stdout=log, stderr=subprocess.STDOUT, start_new_session=True)
+
+
+def session_pids(sid):
+    pids = []
+    for entry in os.listdir("/proc"):
+        if not entry.isdigit():
+            continue
+        try:
+            with open(f"/proc/{entry}/stat") as f:
+                fields = f.read().rsplit(")", 1)[1].split()
+        except OSError:
+            continue
+        if int(fields[3]) == sid and fields[0] != "Z":  # fields[3]: session id
+            pids.append(int(entry))
+    return pids
+
+
+def kill_job(proc, timeout=20):
+    """SIGKILL to every process of the job's session; waits until none is left."""
+    deadline = time.time() + timeout
+    while True:
+        pids = session_pids(proc.pid)
+        for pid in pids:
+            try:
+                os.kill(pid, signal.SIGKILL)
+            except ProcessLookupError:
+                pass
+        proc.poll()
+        if not pids:
+            proc.wait()
+            return
+        if time.time() > deadline:
+            raise TestFailure(f"processes {pids} of the killed job are still there after {timeout} s")
+        time.sleep(0.05)
+
+
+def wait(proc, timeout, what):
+    try:
+        return proc.wait(timeout)
+    except subprocess.TimeoutExpired:
+        kill_job(proc)
+        raise TestFailure(f"{what} did not end within {timeout} s (killed)")
+
+
+def state(path):
+    """(status, outstanding items) of the result file, or None while it is not there."""
+    try:
+        with h5py.File(path, "r") as f:
+            return f.attrs["status"], len(f["checkpoint/items"])
+    except (OSError, KeyError):
+        return None
+
+
+def wait_for(proc, path, ready, timeout, what):
+    """Polls the result file until ready(status, outstanding) holds; returns that state."""
+    deadline = time.time() + timeout
+    while time.time() < deadline:
+        s = state(path)
+        if s is not None and ready(*s):
+            return s
+        if proc.poll() is not None:
+            raise TestFailure(f"{what}: the job ended (status {proc.returncode}, file state {state(path)}) "
+                              "before the moment to interrupt it; the job is too short")
+        time.sleep(0.002)
+    kill_job(proc)
+    raise TestFailure(f"{what}: the moment to interrupt never came within {timeout} s (file state {state(path)})")
+
+
+# Rewritten often, so that a test finds many states of a short job to interrupt.
+FREQUENT_OUTPUT = "[output]\nflush_seconds = 0.05\ncheckpoint_seconds = 0.05\n"
+
+
+def job_config(case_cfg, workdir, name):
+    """WORKDIR/NAME.cfg: the case's text with its [output] section replaced by FREQUENT_OUTPUT."""
+    text = open(case_cfg).read()
+    text = re.split(r"^\[output\]", text, flags=re.M)[0].rstrip() + "\n\n" + FREQUENT_OUTPUT
+    path = os.path.join(workdir, name + ".cfg")
+    with open(path, "w") as f:
+        f.write(text)
+    return path

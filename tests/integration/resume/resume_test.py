@@ -1,0 +1,81 @@
+#!/usr/bin/python3
+"""Checkpoint and resume: a job killed with SIGKILL (mpirun and every rank at once) at
+several moments, then continued with `thom_mpi --resume`, ends with exactly the result of
+an uninterrupted run (compare_results.py: same roots, cells, box and Newton counts, so
+nothing was lost or done twice). Jobs: case e (cusps and nodes) and a small sweep with
+refinement. The moments are read from the result file (outstanding items), not guessed
+from the clock; flush and checkpoint every 50 ms so that there are many states to hit.
+
+usage: resume_test.py THOM_MPI MPIEXEC CASE_E_CFG SWEEP_CFG WORKDIR
+"""
+import os
+import shutil
+import sys
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import compare_results  # noqa: E402
+import jobs  # noqa: E402
+
+RANKS = 2
+RUN_TIMEOUT = 120
+# (name, fractions of the first file's outstanding items still outstanding at each kill
+# (one kill per run; 1.0: as soon as the first file is written), ranks of the last run,
+# which completes).
+SCENARIOS = [("start", [1.0], 2), ("early", [0.7], 2), ("late", [0.2], 2), ("twice", [0.6, 0.5], 3)]
+
+
+def run_to_end(thom, mpiexec, args, log, what, ranks=RANKS):
+    proc = jobs.start(mpiexec, ranks, [thom] + args + ["--quiet"], log)
+    code = jobs.wait(proc, RUN_TIMEOUT, what)
+    if code != 0:
+        raise jobs.TestFailure(f"{what}: exit status {code}; log {log}:\n{open(log).read()[-2000:]}")
+
+
+def run_and_kill(thom, mpiexec, args, out, fraction, log, what):
+    proc = jobs.start(mpiexec, RANKS, [thom] + args + ["--quiet"], log)
+    _, first = jobs.wait_for(proc, out, lambda status, n: True, RUN_TIMEOUT, what)
+    limit = fraction * first
+    jobs.wait_for(proc, out, lambda status, n: status == "running" and n <= limit, RUN_TIMEOUT, what)
+    jobs.kill_job(proc)
+    status, n = jobs.state(out)
+    print(f"  {what}: killed with {n} of {first} items outstanding (file status {status})")
+    if status != "running":
+        raise jobs.TestFailure(f"{what}: file status {status!r} after SIGKILL, expected 'running'")
+
+
+def scenario(thom, mpiexec, cfg, workdir, job, name, fractions, final_ranks):
+    out = os.path.join(workdir, f"{job}_{name}.h5")
+    args = [cfg, "-o", out]
+    for k, fraction in enumerate(fractions):
+        run_and_kill(thom, mpiexec, args, out, fraction, f"{out}.run{k}.log", f"{job}/{name} run {k}")
+        args = ["--resume", out]
+    run_to_end(thom, mpiexec, args, f"{out}.final.log", f"{job}/{name} final resume", final_ranks)
+    return out
+
+
+def main():
+    if len(sys.argv) != 6:
+        print(__doc__)
+        return 2
+    thom, mpiexec, case_e, sweep, workdir = sys.argv[1:]
+    shutil.rmtree(workdir, ignore_errors=True)
+    os.makedirs(workdir)
+    problems = []
+    for job, source in (("case_e", case_e), ("sweep", sweep)):
+        cfg = jobs.job_config(source, workdir, job)
+        reference = os.path.join(workdir, f"{job}_reference.h5")
+        try:
+            run_to_end(thom, mpiexec, [cfg, "-o", reference], reference + ".log", f"{job} uninterrupted")
+            resumed = [scenario(thom, mpiexec, cfg, workdir, job, *s) for s in SCENARIOS]
+        except jobs.TestFailure as e:
+            problems.append(str(e))
+            continue
+        if compare_results.main_with([reference] + resumed) != 0:
+            problems.append(f"{job}: a resumed result differs from the uninterrupted run")
+    for p in problems:
+        print("FAIL:", p)
+    return 1 if problems else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
