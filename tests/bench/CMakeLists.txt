@@ -1,0 +1,14 @@
+# Benchmarks. The run_* scripts take a build dir and are run by hand (they print timings
+# and never fail on time); only the kernels' smoke run is a ctest test, and it asserts
+# correctness (each benchmark checks its kernel's answer first), not speed.
+find_package(benchmark QUIET)
+if(benchmark_FOUND)
+  add_executable(bench_kernels kernels.cpp)
+  target_link_libraries(bench_kernels PRIVATE thom_core benchmark::benchmark)
+  add_test(NAME bench_kernels_smoke
+    COMMAND bench_kernels --benchmark_min_time=0.001)
+  set_tests_properties(bench_kernels_smoke PROPERTIES
+    FAIL_REGULAR_EXPRESSION "ERROR OCCURRED" TIMEOUT 60 LABELS bench)
+else()
+  message(STATUS "Google Benchmark not found: bench_kernels is not built")
+endif()

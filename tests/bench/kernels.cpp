@@ -1,0 +1,114 @@
+// Google Benchmark micro-benchmarks of thom's kernels (ns per call): the ball and cusp
+// systems with their Jacobians, one Krawczyk and one Hansen–Sengupta step, a rigorous
+// sincos. Each benchmark first checks that its kernel answers as expected (a Newton
+// step proves the known root unique, sincos encloses libm's value), and reports an
+// error otherwise, so a smoke run catches a kernel that became fast by being wrong.
+#include <cmath>
+
+#include <benchmark/benchmark.h>
+
+#include "arith/rounding.hpp"
+#include "arith/trig.hpp"
+#include "model/kinematic_map.hpp"
+#include "newton/interval_newton.hpp"
+#include "systems/ball_system.hpp"
+#include "systems/cusp_system.hpp"
+
+namespace {
+
+using namespace thom;
+
+Parameters manipulator(double d2, double d3, double d4, double r2) {
+  Parameters p;
+  p.d2 = Interval(d2), p.d3 = Interval(d3), p.d4 = Interval(d4), p.r2 = Interval(r2);
+  return p;
+}
+
+template <int N>
+Box<N> around(const Point<N>& c, double half) {
+  Box<N> b;
+  for (int i = 0; i < N; ++i) b(i) = Interval(c(i) - half, c(i) + half);
+  return b;
+}
+
+// Case a (Table 1) and a box of width 1e-3 around its cusp c1.
+struct CuspFixture {
+  KinematicMap map{manipulator(1, 2, 1.5, 1)};
+  CuspSystem sys{map};
+  Box<2> box = around<2>(Point<2>(-2.265133718578, 1.158639281289), 5e-4);
+};
+
+// Case f and a ball box of width 1e-6 around its node n1 (m, r, φ from its two points).
+struct BallFixture {
+  KinematicMap map{manipulator(1, 0.5, 1.3, 0.2)};
+  BallSystem sys{map};
+  Box<4> box;
+  BallFixture() {
+    const double a2 = -2.727223926447, a3 = -0.325566921429, b2 = 1.067077826340, b3 = -3.063980576976;
+    const double h2 = (b2 - a2) / 2, h3 = (b3 - a3) / 2;
+    box = around<4>(Point<4>((a2 + b2) / 2, (a3 + b3) / 2, h2 * h2 + h3 * h3, std::atan2(h3, h2)), 5e-7);
+  }
+};
+
+// Built once, under the rounding guard every Interval computation needs.
+template <class F>
+const F& fixture() {
+  static const F f = [] {
+    UpwardRounding up;
+    return F{};
+  }();
+  return f;
+}
+
+template <class F>
+void bm_system(benchmark::State& state) {
+  const F& f = fixture<F>();
+  UpwardRounding up;
+  for (auto _ : state) {
+    auto v = f.sys.value(f.box);
+    auto j = f.sys.jacobian(f.box);
+    benchmark::DoNotOptimize(v);
+    benchmark::DoNotOptimize(j);
+  }
+}
+
+template <class F, NewtonOperator Op>
+void bm_newton(benchmark::State& state) {
+  const F& f = fixture<F>();
+  UpwardRounding up;
+  const auto jac = f.sys.jacobian(f.box);
+  if (newton_step(f.sys, f.box, jac, Op).verdict != NewtonVerdict::Unique) {
+    state.SkipWithError("Newton step did not prove the known root unique");
+    return;
+  }
+  for (auto _ : state) {
+    auto r = newton_step(f.sys, f.box, jac, Op);
+    benchmark::DoNotOptimize(r);
+  }
+}
+
+void bm_sincos(benchmark::State& state) {
+  UpwardRounding up;
+  const Interval x(0.7, 0.7 + 1e-6);
+  const SinCos check = sincos(x);
+  if (!contains(check.sin, std::sin(0.7)) || !contains(check.cos, std::cos(0.7))) {
+    state.SkipWithError("sincos does not enclose libm's sin/cos");
+    return;
+  }
+  for (auto _ : state) {
+    SinCos r = sincos(x);
+    benchmark::DoNotOptimize(r);
+  }
+}
+
+BENCHMARK(bm_system<CuspFixture>)->Name("cusp_system_value_and_jacobian");
+BENCHMARK(bm_system<BallFixture>)->Name("ball_system_value_and_jacobian");
+BENCHMARK(bm_newton<CuspFixture, NewtonOperator::Krawczyk>)->Name("krawczyk_step_cusp_2d");
+BENCHMARK(bm_newton<CuspFixture, NewtonOperator::HansenSengupta>)->Name("hansen_sengupta_step_cusp_2d");
+BENCHMARK(bm_newton<BallFixture, NewtonOperator::Krawczyk>)->Name("krawczyk_step_ball_4d");
+BENCHMARK(bm_newton<BallFixture, NewtonOperator::HansenSengupta>)->Name("hansen_sengupta_step_ball_4d");
+BENCHMARK(bm_sincos)->Name("sincos_interval");
+
+}  // namespace
+
+BENCHMARK_MAIN();
