@@ -69,12 +69,16 @@ bool kernel_angle_in(const Interval& phi, const IVector<2>& w) {
 // looser than the motion of the root itself. Bisect the parameter box until on each
 // piece the cusp of every parameter lies in the ball root's uniqueness box with its
 // kernel direction: then, for every parameter, that unique ball root is the cusp.
+// Pieces are evaluated on the system of an enclosing box (linear in the parameter
+// deviations: cheap) and the system is rebuilt every few levels, which also shrinks its
+// quadratic remainder.
 constexpr int kParameterBisections = 12;
+constexpr int kRebuildEvery = 3;
 
-bool is_cusp_root_on(const BallRoot& b, const CuspRecord& c, const Parameters& q, const CaseAnalysis& a,
-                     int depth) {
+bool is_cusp_root_on(const BallRoot& b, const CuspRecord& c, const Parameters& q, const CuspSystem& base,
+                     const CaseAnalysis& a, int depth) {
   const Box<2> m(b.unique(kM2), b.unique(kM3));
-  const CuspSystem sys{KinematicMap(q)};
+  const CuspSystem::OnSubBox sys(base, q);
   Box<2> t;
   try {
     t = align(tighten<2>(sys, c.unique, a.settings().newton), m);
@@ -89,7 +93,10 @@ bool is_cusp_root_on(const BallRoot& b, const CuspRecord& c, const Parameters& q
   Parameters low = q, high = q;
   low[widest] = Interval(lo(q[widest]), mid(q[widest]), true);
   high[widest] = Interval(mid(q[widest]), hi(q[widest]), true);
-  return is_cusp_root_on(b, c, low, a, depth - 1) && is_cusp_root_on(b, c, high, a, depth - 1);
+  if ((depth - 1) % kRebuildEvery != 0)
+    return is_cusp_root_on(b, c, low, base, a, depth - 1) && is_cusp_root_on(b, c, high, base, a, depth - 1);
+  return is_cusp_root_on(b, c, low, CuspSystem(KinematicMap(low)), a, depth - 1) &&
+         is_cusp_root_on(b, c, high, CuspSystem(KinematicMap(high)), a, depth - 1);
 }
 
 bool is_cusp_root(const BallRoot& b, const CuspRecord& c, const CaseAnalysis& a) {
@@ -98,7 +105,7 @@ bool is_cusp_root(const BallRoot& b, const CuspRecord& c, const CaseAnalysis& a)
   if (!box_overlaps<2>(t, m)) return false;
   const IVector<2> w = a.cusp_system().read(t).w;
   if (box_subset<2>(t, m) && kernel_angle_in(b.unique(kPhi), w)) return true;
-  if (is_cusp_root_on(b, c, a.parameters(), a, kParameterBisections)) return true;
+  if (is_cusp_root_on(b, c, a.parameters(), a.cusp_system(), a, kParameterBisections)) return true;
   // The kernel direction moves with the cusp too: widen φ until it brackets the
   // direction of w over the whole cusp box (all parameters), then prove uniqueness there.
   Box<4> grown = b.unique;

@@ -2,7 +2,8 @@
 
 namespace thom {
 
-CuspSystem::CuspSystem(const KinematicMap& map) : sigma_is_det_(!map.det_factors()) {
+CuspSystem::CuspSystem(const KinematicMap& map)
+    : centre_(map.param_box().centre), sigma_is_det_(!map.det_factors()) {
   UpwardRounding up;
   const TrigPoly w1 = -map.dsigma(1);
   const TrigPoly w2 = map.dsigma(0);
@@ -26,31 +27,58 @@ IVector<2> CuspSystem::value(const Box<2>& box) const {
   return IVector<2>(bundle_.value(kF1, h), bundle_.value(kF2, h));
 }
 
-IMatrix<2> CuspSystem::jacobian(const Box<2>& box) const {
+template <class At>
+IMatrix<2> CuspSystem::jacobian_with(const Box<2>& box, At at) const {
   Harmonics& h = scratch();
   evaluate_harmonics(bundle_.waves(), box(0), box(1), h);
   IMatrix<2> j;
-  j << bundle_.value(kJ11, h), bundle_.value(kJ12, h), bundle_.value(kJ21, h),
-      bundle_.value(kJ22, h);
+  j << at(kJ11, h), at(kJ12, h), at(kJ21, h), at(kJ22, h);
   return j;
 }
 
-CuspSystem::Reading CuspSystem::read(const Box<2>& box) const {
+IMatrix<2> CuspSystem::jacobian(const Box<2>& box) const {
+  return jacobian_with(box, [&](int k, const Harmonics& h) { return bundle_.value(k, h); });
+}
+
+template <class At>
+CuspSystem::Reading CuspSystem::read_with(const Box<2>& box, At at) const {
   Harmonics& h = scratch();
   evaluate_harmonics(bundle_.waves(), box(0), box(1), h);
   Reading r;
-  r.F = IVector<2>(bundle_.value(kF1, h), bundle_.value(kF2, h));
-  r.sigma = bundle_.value(kSigma, h);
-  r.w = IVector<2>(bundle_.value(kW1, h), bundle_.value(kW2, h));
-  r.df << bundle_.value(kDf11, h), bundle_.value(kDf12, h), bundle_.value(kDf21, h),
-      bundle_.value(kDf22, h);
-  r.image = IVector<2>(bundle_.value(kRho2, h), bundle_.value(kZ, h));
+  r.F = IVector<2>(at(kF1, h), at(kF2, h));
+  r.sigma = at(kSigma, h);
+  r.w = IVector<2>(at(kW1, h), at(kW2, h));
+  r.df << at(kDf11, h), at(kDf12, h), at(kDf21, h), at(kDf22, h);
+  r.image = IVector<2>(at(kRho2, h), at(kZ, h));
   // Df·w (and det Df) also as products of the enclosures of their factors: along the
   // singular curve these are often much tighter than the expanded polynomials. Both
   // enclose the same real range, so their intersection does too.
   for (int i = 0; i < 2; ++i) r.F(i) = narrower(r.F(i), r.df(i, 0) * r.w(0) + r.df(i, 1) * r.w(1));
   if (sigma_is_det_) r.sigma = narrower(r.sigma, r.df(0, 0) * r.df(1, 1) - r.df(0, 1) * r.df(1, 0));
   return r;
+}
+
+CuspSystem::Reading CuspSystem::read(const Box<2>& box) const {
+  return read_with(box, [&](int k, const Harmonics& h) { return bundle_.value(k, h); });
+}
+
+CuspSystem::OnSubBox::OnSubBox(const CuspSystem& whole, const Parameters& sub) : whole_(whole) {
+  UpwardRounding up;
+  for (int i = 0; i < kParamCount; ++i) deviation_[i] = sub[i] - whole.centre_[i];
+}
+
+IVector<2> CuspSystem::OnSubBox::value(const Box<2>& box) const {
+  Harmonics& h = scratch();
+  evaluate_harmonics(whole_.bundle_.waves(), box(0), box(1), h);
+  return IVector<2>(whole_.bundle_.value(kF1, h, deviation_), whole_.bundle_.value(kF2, h, deviation_));
+}
+
+IMatrix<2> CuspSystem::OnSubBox::jacobian(const Box<2>& box) const {
+  return whole_.jacobian_with(box, [&](int k, const Harmonics& h) { return whole_.bundle_.value(k, h, deviation_); });
+}
+
+CuspSystem::Reading CuspSystem::OnSubBox::read(const Box<2>& box) const {
+  return whole_.read_with(box, [&](int k, const Harmonics& h) { return whole_.bundle_.value(k, h, deviation_); });
 }
 
 IVector<2> CuspSystem::image(const Box<2>& box) const {

@@ -29,10 +29,31 @@ class CuspSystem final : public SquareSystem<2> {
   /// f = (ρ², z) over a box.
   IVector<2> image(const Box<2>& box) const;
 
+  /// The same system for the parameters of a sub-box of the map's box only (tighter,
+  /// and without rebuilding the polynomials). Valid while this system lives.
+  class OnSubBox final : public SquareSystem<2> {
+   public:
+    OnSubBox(const CuspSystem& whole, const Parameters& sub);
+    IVector<2> value(const Box<2>& box) const override;
+    IMatrix<2> jacobian(const Box<2>& box) const override;
+    Reading read(const Box<2>& box) const;
+
+   private:
+    const CuspSystem& whole_;
+    std::array<Interval, kParamCount> deviation_;
+  };
+
  private:
+  // Every reading goes through `at(poly, harmonics)`: the whole box or a sub-box.
+  template <class At>
+  Reading read_with(const Box<2>& box, At at) const;
+  template <class At>
+  IMatrix<2> jacobian_with(const Box<2>& box, At at) const;
+
   enum Poly { kF1, kF2, kJ11, kJ12, kJ21, kJ22, kSigma, kW1, kW2, kDf11, kDf12, kDf21, kDf22,
               kRho2, kZ, kCount };
   TrigBundle bundle_;
+  std::array<Interval, kParamCount> centre_;
   bool sigma_is_det_;  // σ = det Df (else σ = G, det Df = p_x·G)
 };
 

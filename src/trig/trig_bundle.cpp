@@ -52,7 +52,10 @@ TrigBundle::TrigBundle(const std::vector<TrigPoly>& exact) {
     // layer 0: centre values; layers 1..: one per active parameter; last: remainders.
     std::vector<Layer> layers(kParamCount + 2);
     layers[0].factor = Interval(1.0);
-    for (int j = 0; j < kParamCount; ++j) layers[1 + j].factor = box ? box->deviation[j] : Interval(0.0);
+    for (int j = 0; j < kParamCount; ++j) {
+      layers[1 + j].factor = box ? box->deviation[j] : Interval(0.0);
+      layers[1 + j].parameter = j;
+    }
     layers[kParamCount + 1].factor = Interval(1.0);
     for (const TrigPoly::Term& t : p.terms()) {
       const int w = waves_.index_of(t.k);
@@ -69,17 +72,30 @@ TrigBundle::TrigBundle(const std::vector<TrigPoly>& exact) {
   }
 }
 
-Interval TrigBundle::value(int poly, const Harmonics& h) const {
+namespace {
+// Σ over layers of factor(layer) · Σ (a cos + b sin) of its entries.
+template <class Factor>
+Interval sum_layers(const std::vector<TrigBundle::Layer>& layers, const Harmonics& h, Factor factor) {
   Interval total(0.0);
-  for (const Layer& l : layers_[poly]) {
+  for (const TrigBundle::Layer& l : layers) {
     Interval sum(0.0);
-    for (const Entry& e : l.entries) {
+    for (const TrigBundle::Entry& e : l.entries) {
       const UnitPair& w = h.at[e.wave];
       sum += e.a * w.c + e.b * w.s;
     }
-    total += l.factor * sum;
+    total += factor(l) * sum;
   }
   return total;
+}
+}  // namespace
+
+Interval TrigBundle::value(int poly, const Harmonics& h) const {
+  return sum_layers(layers_[poly], h, [](const Layer& l) { return l.factor; });
+}
+
+Interval TrigBundle::value(int poly, const Harmonics& h, const std::array<Interval, kParamCount>& deviation) const {
+  return sum_layers(layers_[poly], h,
+                    [&](const Layer& l) { return l.parameter < 0 ? l.factor : deviation[l.parameter]; });
 }
 
 }  // namespace thom

@@ -27,6 +27,7 @@ class TrigBundle {
   };
   struct Layer {
     Interval factor;  // 1, or the deviation range δ_i of parameter i
+    int parameter = -1;  // i for a deviation layer
     std::vector<Entry> entries;
   };
 
@@ -39,6 +40,10 @@ class TrigBundle {
 
   /// Value of polynomial `poly` from a harmonic table of waves().
   Interval value(int poly, const Harmonics& h) const;
+  /// The same over a sub-box of the parameters, given by its deviations from the centre
+  /// (no rebuild: the deviation layers are linear in δ; the remainder layer, bounded
+  /// over the whole box, still holds).
+  Interval value(int poly, const Harmonics& h, const std::array<Interval, kParamCount>& deviation) const;
 
  private:
   WaveSet waves_;
