@@ -38,7 +38,7 @@ CaseAnalysis::CaseAnalysis(const Parameters& params, const SearchSettings& setti
       ball_(map_),
       readings_(map_),
       pair_(readings_),
-      cover_(readings_, settings.cover_depth),
+      cover_(readings_, settings.search_nodes ? settings.cover_depth : 0),  // used by the node search only
       im_(internal_motion_of(map_, settings)),
       domain_(settings.theta2, settings.theta3, im_.bands) {}
 
