@@ -1,7 +1,7 @@
 # Integration tests: thom_mpi run as a user runs it, under mpiexec, results read back
 # from HDF5 by Python (h5py) and checked against an independent oracle.
 
-# ---- Table 1: cases a–f with 1 (no mpirun), 2 and 4 ranks
+# ---- Table 1: cases a–f with 1 (with and without mpirun), 2, 3 and 4 ranks
 foreach(case a b c d e f)
   add_test(NAME table1_case_${case}
     COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_table1.py

@@ -5,6 +5,8 @@ independent oracle (oracle.py: sympy + mpmath Newton at 50 digits from the box's
 midpoint) converges to, every reference root of tests/data lies in exactly one box, and
 the certified sets are identical for every rank count.
 
+with 1 (no mpirun, and mpiexec -np 1), 2, 3 and 4 ranks.
+
 usage: check_table1.py THOM_MPI MPIEXEC CASE_CFG REFERENCE_JSON WORKDIR
 """
 import configparser
@@ -23,8 +25,9 @@ import oracle  # noqa: E402
 # Table 1 of the paper (ALGORITHM.md §6): cusps, nodes (None: not asserted), motion lines.
 # Case c (nodes "not obtained" in the paper) is case a's box: thom proves its 0 nodes.
 TABLE1 = {"a": (4, 0, 0), "b": (4, 0, 0), "c": (4, 0, 0), "d": (0, 0, 0), "e": (4, 2, 0), "f": (0, 2, 2)}
-# (name, launcher prefix): serial without mpirun, then 2 and 4 ranks.
-RUNS = [("serial", []), ("np2", ["-np", "2"]), ("np4", ["-np", "4", "--oversubscribe"])]
+# (name, launcher prefix): serial without mpirun, then 1 to 4 ranks under mpiexec.
+RUNS = [("serial", []), ("np1", ["-np", "1"]), ("np2", ["-np", "2"]),
+        ("np3", ["-np", "3", "--oversubscribe"]), ("np4", ["-np", "4", "--oversubscribe"])]
 DATASETS = ["/cusps/joint", "/cusps/unique", "/cusps/workspace", "/nodes/joint", "/nodes/workspace",
             "/internal_motion/joint", "/indeterminate/cusp", "/indeterminate/node", "/indeterminate/pair"]
 
