@@ -1,5 +1,7 @@
 #include "search/cusp_search.hpp"
 
+#include "search/newton_branch.hpp"
+
 namespace thom {
 
 template <int N>
@@ -41,46 +43,8 @@ void CuspProblem::process(const Box<2>& x, std::vector<Box<2>>& children, Search
     ++stats.excluded;
     return;
   }
-  const IMatrix<2> jac = sys_.jacobian(x);
-  ++stats.newton_calls;
-  const NewtonResult<2> nr = newton_step<2>(sys_, x, jac, settings_.newton);
-  switch (nr.verdict) {
-    case NewtonVerdict::Empty:
-      ++stats.excluded;
-      return;
-    case NewtonVerdict::Unique:
-      certify(nr.box, stats);
-      return;
-    case NewtonVerdict::Contracted:
-      if (max_width<2>(nr.box) < 0.5 * max_width<2>(x)) {
-        children.push_back(nr.box);
-        return;
-      }
-      break;
-    case NewtonVerdict::Stalled:
-      break;
-  }
-  const Box<2>& y = nr.box;
-  // Near a root, a slightly inflated box often proves it where the box itself cannot
-  // (the root sits near its border): epsilon-inflation.
-  if (max_width<2>(y) < 1e-2) {
-    Box<2> u;
-    ++stats.newton_calls;
-    if (prove_by_inflation<2>(sys_, y, domain_.box(), settings_.newton, u)) {
-      certify(u, stats);
-      // The inflated box may reach beyond y; roots found twice are merged later.
-      return;
-    }
-  }
-  if (max_width<2>(y) < settings_.cusp_precision) {
-    ++stats.indeterminate;
-    undecided.push_back({y, Undecided::AtPrecision});
-    return;
-  }
-  ++stats.bisections;
-  const auto halves = bisect<2>(y, smear_direction<2>(jac, y));
-  children.push_back(halves.first);
-  children.push_back(halves.second);
+  newton_or_bisect<2>(sys_, x, sys_.jacobian(x), domain_.box(), settings_.newton, settings_.cusp_precision,
+                      children, undecided, stats, [&](const Box<2>& u) { certify(u, stats); });
 }
 
 void CuspProblem::certify(const Box<2>& unique, SearchStats& stats) {

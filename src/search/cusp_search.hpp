@@ -32,9 +32,5 @@ class CuspProblem {
   const SearchSettings& settings_;
 };
 
-/// Index of the coordinate to bisect: the largest smear |J_ij|·w_j summed over rows,
-/// relative to each row's total (Ibex's "smearsumrel").
-template <int N>
-int smear_direction(const IMatrix<N>& jac, const Box<N>& x);
 
 }  // namespace thom

@@ -2,6 +2,7 @@
 
 #include "search/ball_domain.hpp"
 #include "search/cusp_search.hpp"
+#include "search/newton_branch.hpp"
 #include "search/pair_test.hpp"
 
 namespace thom {
@@ -37,42 +38,8 @@ void NodeProblem::process(const Box<4>& x, std::vector<Box<4>>& children, Search
       ++stats.excluded;
       return;
     }
-  ++stats.newton_calls;
-  const NewtonResult<4> nr = newton_step<4>(ball_, x, jac, settings_.newton);
-  switch (nr.verdict) {
-    case NewtonVerdict::Empty:
-      ++stats.excluded;
-      return;
-    case NewtonVerdict::Unique:
-      certify(nr.box, stats);
-      return;
-    case NewtonVerdict::Contracted:
-      if (max_width<4>(nr.box) < 0.5 * max_width<4>(x)) {
-        children.push_back(nr.box);
-        return;
-      }
-      break;
-    case NewtonVerdict::Stalled:
-      break;
-  }
-  const Box<4>& y = nr.box;
-  if (max_width<4>(y) < 1e-2) {
-    Box<4> u;
-    ++stats.newton_calls;
-    if (prove_by_inflation<4>(ball_, y, limit_, settings_.newton, u)) {
-      certify(u, stats);
-      return;
-    }
-  }
-  if (max_width<4>(y) < settings_.node_precision) {
-    ++stats.indeterminate;
-    undecided.push_back({y, Undecided::AtPrecision});
-    return;
-  }
-  ++stats.bisections;
-  const auto halves = bisect<4>(y, smear_direction<4>(jac, y));
-  children.push_back(halves.first);
-  children.push_back(halves.second);
+  newton_or_bisect<4>(ball_, x, jac, limit_, settings_.newton, settings_.node_precision, children, undecided, stats,
+                      [&](const Box<4>& u) { certify(u, stats); });
 }
 
 void NodeProblem::certify(const Box<4>& unique, SearchStats& stats) {

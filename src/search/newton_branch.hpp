@@ -1,0 +1,62 @@
+// The branching step the searches share once a box passed their cheap exclusion tests:
+// one interval Newton step (empty: excluded; unique: certify; a good contraction: keep
+// the contracted box), ε-inflation near a root (the root often sits on the border),
+// then undecided at the precision or bisection along the largest smear.
+#pragma once
+
+#include <vector>
+
+#include "newton/interval_newton.hpp"
+#include "search/records.hpp"
+#include "search/stats.hpp"
+
+namespace thom {
+
+/// Index of the coordinate to bisect: the largest smear |J_ij|·w_j summed over rows,
+/// relative to each row's total (Ibex's "smearsumrel"). Defined in cusp_search.cpp.
+template <int N>
+int smear_direction(const IMatrix<N>& jac, const Box<N>& x);
+
+template <int N, class Certify>
+void newton_or_bisect(const SquareSystem<N>& sys, const Box<N>& x, const IMatrix<N>& jac, const Box<N>& limit,
+                      NewtonOperator op, double precision, std::vector<Box<N>>& children,
+                      std::vector<UndecidedBox<N>>& undecided, SearchStats& stats, Certify certify) {
+  ++stats.newton_calls;
+  const NewtonResult<N> nr = newton_step<N>(sys, x, jac, op);
+  switch (nr.verdict) {
+    case NewtonVerdict::Empty:
+      ++stats.excluded;
+      return;
+    case NewtonVerdict::Unique:
+      certify(nr.box);
+      return;
+    case NewtonVerdict::Contracted:
+      if (max_width<N>(nr.box) < 0.5 * max_width<N>(x)) {
+        children.push_back(nr.box);
+        return;
+      }
+      break;
+    case NewtonVerdict::Stalled:
+      break;
+  }
+  const Box<N>& y = nr.box;
+  if (max_width<N>(y) < 1e-2) {
+    Box<N> u;
+    ++stats.newton_calls;
+    if (prove_by_inflation<N>(sys, y, limit, op, u)) {
+      certify(u);  // u may reach beyond y: roots found twice are merged when resolved
+      return;
+    }
+  }
+  if (max_width<N>(y) < precision) {
+    ++stats.indeterminate;
+    undecided.push_back({y, Undecided::AtPrecision});
+    return;
+  }
+  ++stats.bisections;
+  const auto halves = bisect<N>(y, smear_direction<N>(jac, y));
+  children.push_back(halves.first);
+  children.push_back(halves.second);
+}
+
+}  // namespace thom
