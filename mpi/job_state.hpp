@@ -32,6 +32,11 @@ class JobState {
     fill_queue();
     return !queue_.empty();
   }
+  /// Items waiting in the queue (after queuing cells as needed).
+  std::size_t queued_count() {
+    fill_queue();
+    return queue_.size();
+  }
   /// Next item (it becomes running).
   WorkItem pop();
   /// Puts a running item back at the front of the queue (its worker is gone).

@@ -5,6 +5,7 @@
 
 #include <chrono>
 #include <cstdio>
+#include <deque>
 #include <fstream>
 #include <optional>
 #include <thread>
@@ -36,11 +37,17 @@ bool process_gone(int pid) {
   return state == "Z" || state == "X";
 }
 
+// A worker holds up to kDepth items: the one it runs and the next ones, already in its
+// mailbox, so that it never waits a round trip between two items. Items and results
+// travel in order between two ranks, so results arrive in the order the items were sent
+// and a Donation always concerns the front item.
+constexpr std::size_t kDepth = 2;
+
 struct WorkerState {
   int pid = 0;
   std::string host;
-  std::optional<std::uint64_t> item;  // running item
-  bool idle = false;                  // waiting for an item
+  std::deque<std::uint64_t> items;  // front: running; then sent and not started
+  bool ready = false;               // said Hello
   bool asked = false;                 // a DonateAsk is unanswered
   double idle_since = 0.0, last_heard = 0.0, refused_at = -1e9, item_since = 0.0;
   std::uint64_t live_boxes = 0, pending = 0;
@@ -138,7 +145,7 @@ int Master::run_distributed() {
           world_->recv(src, protocol::kHello, h);
           ws.pid = h.pid;
           ws.host = h.host;
-          ws.idle = true;
+          ws.ready = true;
           ws.idle_since = t;
           break;
         }
@@ -148,10 +155,10 @@ int Master::run_distributed() {
           balance_.ranks[src].boxes += r.stats.boxes;
           balance_.ranks[src].busy_seconds += r.seconds;
           ++balance_.ranks[src].items;
-          job_.complete(*ws.item, r);
-          ws.item.reset();
-          ws.idle = true;
-          ws.idle_since = t;
+          job_.complete(ws.items.front(), r);
+          ws.items.pop_front();
+          ws.item_since = t;
+          if (ws.items.empty()) ws.idle_since = t;
           ws.live_boxes = ws.pending = 0;
           break;
         }
@@ -160,12 +167,12 @@ int Master::run_distributed() {
           world_->recv(src, protocol::kDonation, d);
           ws.asked = false;
           --asks_outstanding;
-          if (!d.given.empty() && ws.item) {
+          if (!d.given.empty() && !ws.items.empty()) {
             balance_.ranks[src].boxes += d.partial.stats.boxes;
             balance_.ranks[src].busy_seconds += d.partial.seconds;
             ++balance_.donations;
             balance_.donated_boxes += d.given.size();
-            ws.item = job_.split(*ws.item, d.partial, std::move(d.given), std::move(d.kept));
+            ws.items.front() = job_.split(ws.items.front(), d.partial, std::move(d.given), std::move(d.kept));
             ws.live_boxes = 0;
           } else {
             ws.refused_at = t;
@@ -185,25 +192,32 @@ int Master::run_distributed() {
     }
 
     const double t = now_seconds();
-    // Hand out work to idle workers.
-    for (int i = 1; i < n && job_.has_queued(); ++i) {
-      if (!w[i].idle) continue;
+    // Hand out work: first to idle workers, then one item ahead to busy ones while the
+    // queue holds more than one item per worker (at the end, items stay here for
+    // whoever is idle first).
+    auto give = [&](int i) {
       const WorkItem item = job_.pop();
       world_->send(i, protocol::kItem, protocol::Item{item, job_.cell_params(item.cell)});
-      balance_.ranks[i].idle_seconds += t - w[i].idle_since;
-      w[i].idle = false;
-      w[i].item = item.id;
-      w[i].item_since = t;
-    }
+      if (w[i].items.empty()) {
+        balance_.ranks[i].idle_seconds += t - w[i].idle_since;
+        w[i].item_since = t;
+      }
+      w[i].items.push_back(item.id);
+    };
+    for (int i = 1; i < n && job_.has_queued(); ++i)
+      if (w[i].ready && w[i].items.empty()) give(i);
+    for (std::size_t depth = 2; depth <= kDepth; ++depth)
+      for (int i = 1; i < n && job_.queued_count() > static_cast<std::size_t>(n - 1); ++i)
+        if (w[i].ready && w[i].items.size() < depth) give(i);
     // Queue dry and someone idle: ask busy workers to share (one ask per idle worker).
     if (!job_.has_queued()) {
       int idle = 0;
-      for (int i = 1; i < n; ++i) idle += w[i].idle ? 1 : 0;
+      for (int i = 1; i < n; ++i) idle += w[i].ready && w[i].items.empty() ? 1 : 0;
       while (asks_outstanding < idle) {
         int best = -1;
         for (int i = 1; i < n; ++i) {
           const WorkerState& c = w[i];
-          if (!c.item || c.asked || t - c.refused_at < 0.02) continue;
+          if (c.items.empty() || c.asked || t - c.refused_at < 0.02) continue;
           if (best < 0 || c.item_since < w[best].item_since) best = i;
         }
         if (best < 0) break;
@@ -225,7 +239,7 @@ int Master::run_distributed() {
       world_->abort(code);
     }
     for (int i = 1; i < n; ++i) {
-      if (!w[i].item || t - w[i].last_heard < options_.worker_timeout) continue;
+      if (w[i].items.empty() || t - w[i].last_heard < options_.worker_timeout) continue;
       progress.finish();
       const std::string state = process_gone(w[i].pid) ? "died" : "stopped responding";
       const int code = interrupted(0, "worker rank " + std::to_string(i) + " (pid " + std::to_string(w[i].pid) +
@@ -235,7 +249,7 @@ int Master::run_distributed() {
     maybe_write();
     if (t - last_progress > 0.5) {
       std::uint64_t live = 0;
-      for (int i = 1; i < n; ++i) live += w[i].item ? w[i].live_boxes : 0;
+      for (int i = 1; i < n; ++i) live += w[i].items.empty() ? 0 : w[i].live_boxes;
       progress.update(job_.progress(), live, elapsed());
       last_progress = t;
     }
@@ -243,7 +257,7 @@ int Master::run_distributed() {
   }
   const double t = now_seconds();
   for (int i = 1; i < n; ++i) {
-    if (w[i].idle) balance_.ranks[i].idle_seconds += t - w[i].idle_since;
+    if (w[i].items.empty()) balance_.ranks[i].idle_seconds += t - w[i].idle_since;
     world_->send(i, protocol::kStop);
   }
   progress.finish();
