@@ -43,7 +43,7 @@ void same_rows(const std::string& group, std::initializer_list<std::size_t> rows
 }
 
 Undecided reason_at(const std::string& path, std::int8_t r) {
-  if (r < 0 || r > 2) throw h5::LayoutError("'" + path + "' holds an unknown reason " + std::to_string(r));
+  if (r < 0 || r > 3) throw h5::LayoutError("'" + path + "' holds an unknown reason " + std::to_string(r));
   return static_cast<Undecided>(r);
 }
 
@@ -240,7 +240,7 @@ void CellColumns::add(const CellState& c) {
   put_value(cusps_without_ball_root, c.report.cusps_without_ball_root);
   put_value(status, static_cast<int>(c.status));
   put_value(complete, c.complete ? 1 : 0);
-  put_value(searched, c.report.cusps_searched ? 1 : 0);
+  put_value(searched, c.report.cusps_searched ? (c.report.cusps_at_centre ? 2 : 1) : 0);
   put_value(searched, c.report.nodes_searched ? 1 : 0);
   put(cusp_stats, c.report.cusp_stats);
   put(node_stats, c.report.node_stats);
@@ -260,6 +260,7 @@ CellState CellColumns::at(std::size_t i) const {
   c.status = static_cast<CellStatus>(s);
   c.complete = complete.values[i] != 0;
   c.report.cusps_searched = searched.row(i)[0] != 0;
+  c.report.cusps_at_centre = searched.row(i)[0] == 2;
   c.report.nodes_searched = searched.row(i)[1] != 0;
   c.report.cusp_stats = stats_at(cusp_stats.row(i));
   c.report.node_stats = stats_at(node_stats.row(i));
@@ -283,6 +284,7 @@ void CellColumns::write(hid_t f, const std::string& g) const {
   h5::write_attribute(f, g + "/cusp_stats", "columns", kStatsColumns);
   h5::write_attribute(f, g + "/node_stats", "columns", kStatsColumns);
   h5::write_attribute(f, g + "/searched", "columns", "cusps,nodes");
+  h5::write_attribute(f, g + "/searched", "meaning", "0 not searched, 1 searched, 2 cusps by continuation (boxes of the centre)");
   h5::write_attribute(f, g + "/search_seconds", "columns", "cusps,nodes");
 }
 void CellColumns::read(hid_t f, const std::string& g) {
@@ -318,6 +320,7 @@ void SweepColumns::add(const CellState& c) {
   put_value(parent, c.parent);
   put_value(depth, c.depth);
   put_value(internal_motion, c.internal_motion.lines.empty() ? 0 : 1);
+  put_value(cusp_proof, c.report.cusps_at_centre ? 1 : 0);
   put_value(status, static_cast<int>(c.status));
 }
 void SweepColumns::write(hid_t f, const std::string& g) const {
@@ -330,6 +333,8 @@ void SweepColumns::write(hid_t f, const std::string& g) const {
   h5::write_table(f, g + "/depth", depth);
   h5::write_table(f, g + "/internal_motion", internal_motion);
   h5::write_table(f, g + "/status", status);
+  h5::write_table(f, g + "/cusp_proof", cusp_proof);
+  h5::write_attribute(f, g + "/cusp_proof", "meaning", kCuspProofMeaning);
   std::string names;
   for (const int p : swept) names += (names.empty() ? "" : ",") + std::string(Parameters::kNames[p]);
   h5::write_attribute(f, g + "/params", "names", names);
@@ -386,7 +391,7 @@ std::vector<WorkItem> ItemColumns::all() const {
   std::size_t next_box = 0;
   for (std::size_t i = 0; i < items.rows(); ++i) {
     const std::uint64_t* r = items.row(i);
-    if (r[1] > 0xffffffffu || r[2] > static_cast<std::uint64_t>(SearchKind::Pair) || r[3] > boxes.rows() - next_box)
+    if (r[1] > 0xffffffffu || r[2] > static_cast<std::uint64_t>(SearchKind::Regular) || r[3] > boxes.rows() - next_box)
       throw h5::LayoutError("'/checkpoint/items' row " + std::to_string(i) + " is inconsistent");
     WorkItem w;
     w.id = r[0];

@@ -14,8 +14,10 @@ namespace thom {
 
 inline constexpr const char* kFormatName = "thom-1";
 inline constexpr const char* kParameterNames = "d2,d3,d4,r2,r3,beta2,beta3";
-inline constexpr const char* kReasonMeaning = "0 at precision, 1 degenerate root, 2 on a border";
+inline constexpr const char* kReasonMeaning = "0 at precision, 1 degenerate root, 2 on a border, 3 count may change in the cell";
 inline constexpr const char* kStatusMeaning = "0 proved, 1 boundary, 2 undecided, 3 refined";
+inline constexpr const char* kCuspProofMeaning =
+    "0 cusp boxes hold for the whole cell, 1 count by continuation: cusp boxes of the cell centre";
 inline constexpr const char* kBallCoordinates = "m2,m3,r,phi";
 inline constexpr const char* kPairCoordinates = "theta2_a,theta3_a,theta2_b,theta3_b";
 inline constexpr const char* kProofMeaning = "0 ball system, 1 pair system (3)";
@@ -123,7 +125,7 @@ struct CellColumns {
 struct SweepColumns {
   Table<double> params, full_params{{7, 2}}, seconds;
   Table<std::int32_t> cusps, nodes, parent, depth;
-  Table<std::int8_t> internal_motion, status;
+  Table<std::int8_t> internal_motion, status, cusp_proof;
   std::vector<int> swept;  // indices into Parameters::kNames
 
   explicit SweepColumns(std::vector<int> swept_parameters);

@@ -47,6 +47,7 @@ void print_case(std::ostream& out, const RunRecord& run, const CellState& c) {
 }
 
 void print_sweep(std::ostream& out, const CellState* cells, std::size_t n) {
+  // (cusps, nodes, internal motion) of proved leaves; -1: not searched.
   std::map<std::tuple<int, int, int>, int> classes;
   int leaves = 0, proved = 0;
   for (std::size_t i = 0; i < n; ++i) {
@@ -55,15 +56,19 @@ void print_sweep(std::ostream& out, const CellState* cells, std::size_t n) {
     ++leaves;
     if (c.status == CellStatus::Proved) {
       ++proved;
-      ++classes[{static_cast<int>(c.report.cusps.size()), static_cast<int>(c.report.nodes.size()),
+      ++classes[{c.report.cusps_searched ? static_cast<int>(c.report.cusps.size()) : -1,
+                 c.report.nodes_searched ? static_cast<int>(c.report.nodes.size()) : -1,
                  c.internal_motion.lines.empty() ? 0 : 1}];
     }
   }
   out << "sweep: " << n << " cells, " << leaves << " leaves, " << proved << " proved, " << leaves - proved
       << " boundary/undecided\n";
+  auto count_of = [](int n, const char* what) {
+    return n < 0 ? std::string(what) + " not searched" : std::to_string(n) + " " + what;
+  };
   for (const auto& [k, count] : classes)
-    out << "  " << std::get<0>(k) << " cusps, " << std::get<1>(k) << " nodes" << (std::get<2>(k) ? ", internal motion" : "")
-        << ": " << count << " cells\n";
+    out << "  " << count_of(std::get<0>(k), "cusps") << ", " << count_of(std::get<1>(k), "nodes")
+        << (std::get<2>(k) ? ", internal motion" : "") << ": " << count << " cells\n";
 }
 
 }  // namespace

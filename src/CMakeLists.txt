@@ -16,6 +16,7 @@ add_library(thom_core STATIC
   search/ball_domain.cpp
   search/case_analysis.cpp
   search/cusp_search.cpp
+  search/regularity_search.cpp
   search/internal_motion.cpp
   search/joint_domain.cpp
   search/node_search.cpp

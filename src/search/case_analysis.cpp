@@ -1,5 +1,6 @@
 #include "search/case_analysis.hpp"
 
+#include <algorithm>
 #include <chrono>
 
 #include "search/ball_domain.hpp"
@@ -40,7 +41,20 @@ CaseAnalysis::CaseAnalysis(const Parameters& params, const SearchSettings& setti
       pair_(readings_),
       cover_(readings_, settings.search_nodes ? settings.cover_depth : 0),  // used by the node search only
       im_(internal_motion_of(map_, settings)),
-      domain_(settings.theta2, settings.theta3, im_.bands) {}
+      domain_(settings.theta2, settings.theta3, im_.bands) {
+  if (!settings.search_cusps || settings.search_nodes || !im_.lines.empty() || !covers_circle(settings.theta2) ||
+      !covers_circle(settings.theta3))
+    return;
+  swept_ = interval_parameters(params);
+  if (!swept_) return;
+  Parameters centre = params;
+  for (const int q : *swept_)
+    if (q >= 0) centre[q] = Interval(mid(params[q]));
+  centre_map_ = std::make_unique<KinematicMap>(centre);
+  centre_cusp_ = std::make_unique<CuspSystem>(*centre_map_);
+  centre_settings_ = settings;
+  centre_settings_.cusp_precision = std::min(settings.cusp_precision, kCentrePrecision);
+}
 
 std::vector<WorkItem> CaseAnalysis::initial_items(std::int32_t cell, std::uint64_t& next_id) const {
   std::vector<WorkItem> items;
@@ -57,6 +71,12 @@ std::vector<WorkItem> CaseAnalysis::initial_items(std::int32_t cell, std::uint64
     for (const Box<2>& piece : domain_.outside_bands())
       split_grid<2>(piece, {settings_.cusp_split, settings_.cusp_split}, boxes);
     for (const FlatBox& b : boxes) add(SearchKind::Cusp, b);
+    if (by_continuation()) {
+      const int n = settings_.cusp_split;
+      std::vector<FlatBox> pieces;
+      split_grid<4>(RegularityProblem::whole(domain_.box(), parameters(), *swept_), {n, n, 1, 1}, pieces);
+      for (const FlatBox& b : pieces) add(SearchKind::Regular, b);
+    }
   }
   if (settings_.search_nodes) {
     std::vector<FlatBox> boxes;
@@ -86,7 +106,14 @@ struct ItemRunner::Cusp {
   CuspProblem problem;
   BranchAndBound<CuspProblem> bb;
   explicit Cusp(const CaseAnalysis& a)
-      : problem(a.cusp_system(), a.domain(), a.settings()), bb(problem) {}
+      : problem(a.cusp_search_system(), a.domain(), a.cusp_search_settings()), bb(problem) {}
+};
+
+struct ItemRunner::Regular {
+  RegularityProblem problem;
+  BranchAndBound<RegularityProblem> bb;
+  explicit Regular(const CaseAnalysis& a)
+      : problem(a.cusp_system(), a.parameters(), a.swept(), a.settings().cusp_precision), bb(problem) {}
 };
 
 struct ItemRunner::Pair {
@@ -117,51 +144,78 @@ ItemRunner::ItemRunner(const CaseAnalysis& analysis, const WorkItem& item) : ite
       pair_ = std::make_unique<Pair>(analysis);
       for (const FlatBox& b : item.boxes) pair_->bb.push(unflatten<4>(b));
       break;
+    case SearchKind::Regular:
+      if (!analysis.by_continuation()) throw std::invalid_argument("a Regular item for a case not by continuation");
+      regular_ = std::make_unique<Regular>(analysis);
+      for (const FlatBox& b : item.boxes) regular_->bb.push(unflatten<4>(b));
+      break;
   }
 }
 
 ItemRunner::~ItemRunner() = default;
 
+namespace {
+// The conclusions of each kind of search, in the fields of an ItemResult.
+void collect(const CuspProblem& p, ItemResult& r) {
+  r.cusps = p.cusps;
+  r.cusp_undecided = p.undecided;
+}
+void collect(const RegularityProblem& p, ItemResult& r) { r.cusp_undecided = p.undecided; }
+void collect(const NodeProblem& p, ItemResult& r) {
+  r.ball_roots = p.roots;
+  r.node_undecided = p.undecided;
+}
+void collect(const PairProblem& p, ItemResult& r) {
+  r.pair_roots = p.roots;
+  r.pair_undecided = p.undecided;
+}
+void forget(CuspProblem& p) { p.cusps.clear(), p.undecided.clear(); }
+void forget(RegularityProblem& p) { p.undecided.clear(); }
+void forget(NodeProblem& p) { p.roots.clear(), p.undecided.clear(); }
+void forget(PairProblem& p) { p.roots.clear(), p.undecided.clear(); }
+}  // namespace
+
+// Calls f(problem, branch_and_bound) of the item's kind.
+template <class F>
+decltype(auto) ItemRunner::visit(F&& f) const {
+  if (cusp_) return f(cusp_->problem, cusp_->bb);
+  if (node_) return f(node_->problem, node_->bb);
+  if (pair_) return f(pair_->problem, pair_->bb);
+  return f(regular_->problem, regular_->bb);
+}
+
 bool ItemRunner::step(std::size_t budget) {
   const auto t0 = std::chrono::steady_clock::now();
   {
     UpwardRounding up;
-    if (cusp_) cusp_->bb.run(budget);
-    else if (node_) node_->bb.run(budget);
-    else pair_->bb.run(budget);
+    visit([&](auto&, auto& bb) { bb.run(budget); });
   }
   seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return pending() == 0;
 }
 
 SearchStats ItemRunner::stats() const {
-  return cusp_ ? cusp_->bb.stats() : node_ ? node_->bb.stats() : pair_->bb.stats();
+  return visit([](auto&, auto& bb) { return bb.stats(); });
 }
 
 std::size_t ItemRunner::pending() const {
-  return cusp_ ? cusp_->bb.pending() : node_ ? node_->bb.pending() : pair_->bb.pending();
+  return visit([](auto&, auto& bb) { return bb.pending(); });
 }
 
 std::vector<FlatBox> ItemRunner::donate(std::size_t count) {
-  std::vector<FlatBox> out;
-  if (cusp_)
-    for (const Box<2>& b : cusp_->bb.take_bottom(count)) out.push_back(flatten<2>(b));
-  else if (node_)
-    for (const Box<4>& b : node_->bb.take_bottom(count)) out.push_back(flatten<4>(b));
-  else
-    for (const Box<4>& b : pair_->bb.take_bottom(count)) out.push_back(flatten<4>(b));
-  return out;
+  return visit([&](auto&, auto& bb) {
+    std::vector<FlatBox> out;
+    for (const auto& b : bb.take_bottom(count)) out.push_back(flatten(b));
+    return out;
+  });
 }
 
 std::vector<FlatBox> ItemRunner::pending_boxes() const {
-  std::vector<FlatBox> out;
-  if (cusp_)
-    for (const Box<2>& b : cusp_->bb.pending_boxes()) out.push_back(flatten<2>(b));
-  else if (node_)
-    for (const Box<4>& b : node_->bb.pending_boxes()) out.push_back(flatten<4>(b));
-  else
-    for (const Box<4>& b : pair_->bb.pending_boxes()) out.push_back(flatten<4>(b));
-  return out;
+  return visit([](auto&, auto& bb) {
+    std::vector<FlatBox> out;
+    for (const auto& b : bb.pending_boxes()) out.push_back(flatten(b));
+    return out;
+  });
 }
 
 ItemResult ItemRunner::result() const {
@@ -170,38 +224,20 @@ ItemResult ItemRunner::result() const {
   r.cell = item_.cell;
   r.kind = item_.kind;
   r.seconds = seconds_;
-  if (cusp_) {
-    r.cusps = cusp_->problem.cusps;
-    r.cusp_undecided = cusp_->problem.undecided;
-    r.stats = cusp_->bb.stats();
-  } else if (node_) {
-    r.ball_roots = node_->problem.roots;
-    r.node_undecided = node_->problem.undecided;
-    r.stats = node_->bb.stats();
-  } else {
-    r.pair_roots = pair_->problem.roots;
-    r.pair_undecided = pair_->problem.undecided;
-    r.stats = pair_->bb.stats();
-  }
+  visit([&](auto& problem, auto& bb) {
+    collect(problem, r);
+    r.stats = bb.stats();
+  });
   return r;
 }
 
 ItemResult ItemRunner::take_result() {
   ItemResult r = result();
   seconds_ = 0.0;
-  if (cusp_) {
-    cusp_->problem.cusps.clear();
-    cusp_->problem.undecided.clear();
-    cusp_->bb.take_stats();
-  } else if (node_) {
-    node_->problem.roots.clear();
-    node_->problem.undecided.clear();
-    node_->bb.take_stats();
-  } else {
-    pair_->problem.roots.clear();
-    pair_->problem.undecided.clear();
-    pair_->bb.take_stats();
-  }
+  visit([](auto& problem, auto& bb) {
+    forget(problem);
+    bb.take_stats();
+  });
   return r;
 }
 

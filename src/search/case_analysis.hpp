@@ -3,7 +3,9 @@
 // distributes the items; `resolve` turns the collected results into the answer.
 #pragma once
 
+#include <array>
 #include <memory>
+#include <optional>
 #include <variant>
 
 #include "model/kinematic_map.hpp"
@@ -13,6 +15,7 @@
 #include "search/joint_domain.hpp"
 #include "search/node_search.hpp"
 #include "search/pair_search.hpp"
+#include "search/regularity_search.hpp"
 #include "search/settings.hpp"
 #include "search/singular_cover.hpp"
 #include "search/work.hpp"
@@ -38,6 +41,21 @@ class CaseAnalysis {
   const JointDomain& domain() const { return domain_; }
   const InternalMotion& internal_motion() const { return im_; }
 
+  /// Cusp counts of this parameter box by continuation (regularity_search.hpp): when
+  /// the box has one or two interval parameters, no internal motion, J is the whole
+  /// torus and only cusps are asked for. The cusp search then runs on the centre manipulator, and Regular items
+  /// prove that its count holds for the whole box.
+  bool by_continuation() const { return swept_.has_value(); }
+  /// The system the cusp items search: the box's, or its centre's by continuation.
+  const CuspSystem& cusp_search_system() const { return centre_cusp_ ? *centre_cusp_ : cusp_; }
+  /// Their settings: by continuation the centre is searched at a precision of at least
+  /// kCentrePrecision (a point search, cheap; the cell's precision, for the regularity
+  /// search, may be far coarser).
+  const SearchSettings& cusp_search_settings() const { return centre_cusp_ ? centre_settings_ : settings_; }
+  static constexpr double kCentrePrecision = 1e-4;
+  /// The interval parameters (by continuation only).
+  const std::array<int, 2>& swept() const { return *swept_; }
+
   /// The cusp items first (they are fast, and node results are resolved against them).
   std::vector<WorkItem> initial_items(std::int32_t cell, std::uint64_t& next_id) const;
 
@@ -54,6 +72,10 @@ class CaseAnalysis {
   SingularCover cover_;
   InternalMotion im_;
   JointDomain domain_;
+  std::optional<std::array<int, 2>> swept_;  // set: by continuation
+  std::unique_ptr<KinematicMap> centre_map_;
+  std::unique_ptr<CuspSystem> centre_cusp_;
+  SearchSettings centre_settings_;
 };
 
 /// A work item being searched, in slices, able to hand part of its boxes to another
@@ -82,10 +104,14 @@ class ItemRunner {
   struct Cusp;
   struct Node;
   struct Pair;
+  struct Regular;
+  template <class F>
+  decltype(auto) visit(F&& f) const;
   const WorkItem item_;
   std::unique_ptr<Cusp> cusp_;
   std::unique_ptr<Node> node_;
   std::unique_ptr<Pair> pair_;
+  std::unique_ptr<Regular> regular_;
   double seconds_ = 0.0;
 };
 

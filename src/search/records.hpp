@@ -38,6 +38,8 @@ enum class Undecided : int {
   AtPrecision = 0,   // box reached the precision without a conclusion
   Degenerate = 1,    // a root was certified but its nature (cusp? node?) is undecided
   Boundary = 2,      // a certified root on the border of J or of a band
+  Bifurcation = 3,   // for some parameter of the box a root may be singular or on the
+                     // border of J here: the count may change (regularity_search.hpp)
 };
 
 template <int N>

@@ -12,7 +12,7 @@
 namespace thom {
 
 void CaseCollector::add(const ItemResult& r) {
-  if (r.kind == SearchKind::Cusp) {
+  if (r.kind == SearchKind::Cusp || r.kind == SearchKind::Regular) {
     cusps.insert(cusps.end(), r.cusps.begin(), r.cusps.end());
     cusp_undecided.insert(cusp_undecided.end(), r.cusp_undecided.begin(), r.cusp_undecided.end());
     cusp_stats += r.stats;
@@ -159,12 +159,14 @@ std::vector<CuspRecord> merge_cusps(std::vector<CuspRecord> raw,
   for (const CuspRecord& c : raw) {
     bool merged = false;
     for (CuspRecord& k : kept) {
-      if (!box_overlaps<2>(c.unique, k.unique)) continue;
-      if (box_subset<2>(c.tight, k.unique) || box_subset<2>(k.tight, c.unique)) {
+      // In the lift nearest to k: a J that covers the circle holds a root at its seam twice.
+      const Box<2> unique = align(c.unique, k.unique), tight = align(c.tight, k.unique);
+      if (!box_overlaps<2>(unique, k.unique)) continue;
+      if (box_subset<2>(tight, k.unique) || box_subset<2>(k.tight, unique)) {
         merged = true;  // the same root; keep the first (deterministic) record
         break;
       }
-      if (box_overlaps<2>(c.tight, k.tight)) {
+      if (box_overlaps<2>(tight, k.tight)) {
         undecided.push_back({c.tight, Undecided::Degenerate});
         merged = true;
         break;
@@ -180,6 +182,7 @@ CaseReport CaseCollector::resolve(const CaseAnalysis& analysis) const {
   CaseReport rep;
   const SearchSettings& s = analysis.settings();
   rep.cusps_searched = s.search_cusps;
+  rep.cusps_at_centre = analysis.by_continuation();
   rep.nodes_searched = s.search_nodes;
   rep.cusp_stats = cusp_stats;
   rep.node_stats = node_stats;

@@ -20,6 +20,8 @@ struct CaseReport {
   int ball_roots_at_cusps = 0;    // ball roots at r = 0 matched with a cusp
   int cusps_without_ball_root = 0;  // consistency check: 0 when both searches ran
   bool cusps_searched = false, nodes_searched = false;
+  bool cusps_at_centre = false;  // by continuation: the count holds for the whole box, the
+                                 // cusp boxes are those of its centre manipulator
 
   /// Counts hold for every parameter of the box: nothing left undecided.
   bool cusps_proved() const { return cusps_searched && cusp_undecided.empty(); }

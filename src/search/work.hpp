@@ -12,8 +12,10 @@
 namespace thom {
 
 /// Cusp: joint boxes, cusp system. Node: ball boxes near the diagonal, ball system.
-/// Pair: pairs of joint boxes far from the diagonal, system (3).
-enum class SearchKind : int { Cusp = 0, Node = 1, Pair = 2 };
+/// Pair: pairs of joint boxes far from the diagonal, system (3). Regular: boxes
+/// (θ2, θ3, q1, q2) of J × P where the cusp system must be regular (cusp counts over a
+/// parameter box by continuation, regularity_search.hpp).
+enum class SearchKind : int { Cusp = 0, Node = 1, Pair = 2, Regular = 3 };
 
 /// A box of up to 4 dimensions as (lo, hi) pairs.
 using FlatBox = std::array<double, 8>;

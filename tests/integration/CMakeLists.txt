@@ -12,6 +12,12 @@ foreach(case a b c d e f)
   set_tests_properties(table1_case_${case} PROPERTIES TIMEOUT 900 LABELS integration)
 endforeach()
 
+# ---- A sweep gives identical cells (and everything else) for 1, 2 and 4 ranks
+add_test(NAME sweep_ranks
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/sweep_ranks_test.py $<TARGET_FILE:thom_mpi>
+          ${MPIEXEC_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/sweep_ranks.cfg ${CMAKE_CURRENT_BINARY_DIR}/sweep_ranks)
+set_tests_properties(sweep_ranks PROPERTIES TIMEOUT 900 LABELS integration)
+
 # ---- Checkpoint and resume (resume/): SIGKILL of the whole job at several moments then
 # --resume, equal to an uninterrupted run; damaged or foreign files given to --resume;
 # a worker killed mid-run. Each script bounds every job it starts with its own timeout.

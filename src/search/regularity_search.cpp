@@ -1,0 +1,111 @@
+#include "search/regularity_search.hpp"
+
+#include <cmath>
+
+#include "arith/constants.hpp"
+#include "arith/interval_eigen.hpp"
+#include "newton/interval_newton.hpp"
+
+namespace thom {
+namespace {
+
+// Parameter widths count this much against joint widths (radians) when choosing the
+// coordinate to bisect: a cusp moves about one radian per unit of length.
+constexpr double kParameterWeight = 1.0;
+
+bool may_vanish(const IVector<2>& f) { return contains_zero(f(0)) && contains_zero(f(1)); }
+
+Interval det(const IMatrix<2>& a) { return a(0, 0) * a(1, 1) - a(0, 1) * a(1, 0); }
+
+// Every matrix of `a` is nonsingular: det a ∌ 0, or det(Y·a) ∌ 0 with Y the inverse of
+// the midpoint matrix (Y·a is near the identity, so its enclosure is far tighter).
+bool regular(const IMatrix<2>& a) {
+  if (!contains_zero(det(a))) return true;
+  const Eigen::Matrix2d m = midpoint<2>(a);
+  const double d = m(0, 0) * m(1, 1) - m(0, 1) * m(1, 0);
+  if (!(d != 0.0) || !std::isfinite(d)) return false;
+  Eigen::Matrix2d y;
+  y << m(1, 1) / d, -m(0, 1) / d, -m(1, 0) / d, m(0, 0) / d;  // any Y will do: Y·a regular ⇒ a regular
+  return y.allFinite() && !contains_zero(det(mul<2>(y, a)));
+}
+
+}  // namespace
+
+bool covers_circle(const Interval& theta) {
+  UpwardRounding up;
+  return lo(Interval(hi(theta)) - Interval(lo(theta))) >= hi(two_pi_interval());
+}
+
+std::optional<std::array<int, 2>> interval_parameters(const Parameters& p) {
+  std::array<int, 2> q{-1, -1};
+  int n = 0;
+  for (int i = 0; i < static_cast<int>(Parameters::kNames.size()); ++i) {
+    if (lo(p[i]) == hi(p[i])) continue;
+    if (n == 2) return std::nullopt;
+    q[n++] = i;
+  }
+  if (n == 0) return std::nullopt;
+  return q;
+}
+
+RegularityProblem::RegularityProblem(const CuspSystem& cell_system, const Parameters& cell,
+                                     std::array<int, 2> swept, double precision)
+    : sys_(cell_system), cell_(cell), swept_(swept), precision_(precision) {}
+
+Box<4> RegularityProblem::whole(const Box<2>& joint, const Parameters& cell, std::array<int, 2> swept) {
+  return Box<4>(joint(0), joint(1), cell[swept[0]], swept[1] >= 0 ? cell[swept[1]] : Interval(0.0));
+}
+
+void RegularityProblem::process(const Box<4>& b, std::vector<Box<4>>& children, SearchStats& stats) {
+  Parameters p = cell_;
+  p[swept_[0]] = b(2);
+  if (swept_[1] >= 0) p[swept_[1]] = b(3);
+  const CuspSystem::OnSubBox sys(sys_, p);
+  const Box<2> x(b(0), b(1));
+  const CuspSystem::Reading rd = sys.read(x);
+  if (!may_vanish(rd.F)) {
+    ++stats.excluded;
+    return;
+  }
+  const IMatrix<2> jac = sys.jacobian(x);
+  bool df_nonzero = false;
+  for (int i = 0; i < 2; ++i)
+    for (int k = 0; k < 2; ++k) df_nonzero = df_nonzero || !contains_zero(rd.df(i, k));
+  // Settled: Df is regular (a root here has w = 0: never a cusp), or every root here is
+  // regular with Df ≠ 0, for every parameter of the box.
+  if (!contains_zero(det(rd.df)) || (df_nonzero && regular(jac))) {
+    ++stats.excluded;  // settled: nothing here can change the count
+    return;
+  }
+  // Interval Newton over the parameter sub-box: no root for any of its parameters
+  // outside N(x), so the box shrinks to x ∩ N(x) (or goes).
+  ++stats.newton_calls;
+  const NewtonResult<2> nr = newton_step<2>(sys, x, jac, NewtonOperator::HansenSengupta);
+  if (nr.verdict == NewtonVerdict::Empty) {
+    ++stats.excluded;
+    return;
+  }
+  Box<4> y = b;
+  y(0) = nr.box(0), y(1) = nr.box(1);
+  if (max_width<2>(nr.box) < 0.5 * max_width<2>(x)) {
+    children.push_back(y);
+    return;
+  }
+  int cut = 0;
+  double widest = 0.0;
+  for (int i = 0; i < 4; ++i) {
+    const double w = width(y(i)) * (i < 2 ? 1.0 : kParameterWeight);
+    if (w > widest) cut = i, widest = w;
+  }
+  if (widest < precision_) {
+    ++stats.indeterminate;
+    undecided.push_back({nr.box, Undecided::Bifurcation});
+    return;
+  }
+  ++stats.bisections;
+  const auto halves = bisect<4>(y, cut);
+  children.push_back(halves.first);
+  children.push_back(halves.second);
+}
+
+}  // namespace thom

@@ -1,0 +1,59 @@
+// Cusp counts over a parameter box by continuation (the discriminant argument).
+//
+// Let J be the whole torus (no border) and P a box of parameters, without internal
+// motion. The cusps of p are the roots of the cusp system F(θ, p) = Df·w with w ≠ 0 and
+// Df ≠ 0. This search covers J × P with boxes each of which is proved either (a) free of
+// roots of F, (b) to have Df nonsingular (so every root there has w = 0: not a cusp), or
+// (c) to have ∂F/∂θ nonsingular and Df ≠ 0 (every root there is regular). Then the set C
+// of pairs (cusp, p) is closed: a limit of cusps lies in a (c) box, is a regular root of F,
+// and w cannot vanish there (at a regular root with w = 0 the root set near it is the
+// path of a critical point of σ, w = 0 all along). By the implicit function theorem C is,
+// near each point, the graph of a continuous θ(p); C compact, P connected: C → P is a
+// covering, so every p of P has the same number of cusps. The count at the centre of P,
+// proved by a point search, holds for the whole box. Boxes are (θ2, θ3, q1, q2), q the
+// (at most two) parameters that are intervals; where neither holds at the precision the
+// box is reported: there the count may change.
+#pragma once
+
+#include <array>
+#include <optional>
+#include <vector>
+
+#include "model/parameters.hpp"
+#include "search/records.hpp"
+#include "search/stats.hpp"
+#include "systems/cusp_system.hpp"
+
+namespace thom {
+
+/// θ covers the whole circle (the continuation argument needs J without border).
+bool covers_circle(const Interval& theta);
+
+/// The parameters of a box that are intervals, when there are one or two of them
+/// (q2 = −1 when one); nothing for a point or for more than two.
+std::optional<std::array<int, 2>> interval_parameters(const Parameters& p);
+
+class RegularityProblem {
+ public:
+  using BoxType = Box<4>;  // (θ2, θ3, q1, q2); q2 = [0, 0] when there is one parameter
+
+  /// `cell_system` is the cusp system of the whole parameter box `cell`.
+  RegularityProblem(const CuspSystem& cell_system, const Parameters& cell, std::array<int, 2> swept,
+                    double precision);
+
+  /// The box J × P the search starts from.
+  static Box<4> whole(const Box<2>& joint, const Parameters& cell, std::array<int, 2> swept);
+
+  void process(const Box<4>& b, std::vector<Box<4>>& children, SearchStats& stats);
+
+  /// Joint boxes (θ2, θ3) where a singular root may be, for some parameter of the box.
+  std::vector<UndecidedBox<2>> undecided;
+
+ private:
+  const CuspSystem& sys_;
+  const Parameters cell_;
+  const std::array<int, 2> swept_;
+  const double precision_;
+};
+
+}  // namespace thom
