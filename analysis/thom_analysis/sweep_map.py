@@ -19,6 +19,11 @@ HATCH = {BOUNDARY: "////", UNDECIDED: "xx"}
 STATUS_NAME = {PROVED: "proved", BOUNDARY: "boundary", UNDECIDED: "undecided"}
 
 
+def count_label(n, what):
+    """'4 cusps', or 'nodes not searched' for the count -1."""
+    return f"{what} not searched" if n < 0 else f"{n} {what}"
+
+
 def leaves(sweep):
     """Indices of the cells that carry an answer."""
     return np.flatnonzero(sweep.status != REFINED)
@@ -75,7 +80,8 @@ def sweep_figure(result):
     proved = [(int(sweep.cusps[c]), int(sweep.nodes[c])) for c in cells
               if sweep.status[c] == PROVED]
     handles = [Patch(facecolor=color, edgecolor="0.25",
-                     label=f"{pair[0]} cusps, {pair[1]} nodes ({proved.count(pair)} cells)")
+                     label=f"{count_label(pair[0], 'cusps')}, {count_label(pair[1], 'nodes')} "
+                           f"({proved.count(pair)} cells)")
                for pair, color in colors.items()] + handles
     moving = cells[sweep.internal_motion[cells] == 1]
     ax.plot(x[moving].mean(axis=1), y[moving].mean(axis=1), "o", markersize=5,

@@ -10,8 +10,10 @@ namespace thom {
 namespace {
 
 // Parameter widths count this much against joint widths (radians) when choosing the
-// coordinate to bisect: a cusp moves about one radian per unit of length.
-constexpr double kParameterWeight = 1.0;
+// coordinate to bisect and at the precision. Measured on 0.1 × 0.1 cells of the (d3, d4)
+// chart at r2 = 0.5: 0.4 proves the same cells as 1 with 2-5× fewer boxes; 0.2 and 0.1
+// prove fewer, 3 costs 3-4× more.
+constexpr double kParameterWeight = 0.4;
 
 bool may_vanish(const IVector<2>& f) { return contains_zero(f(0)) && contains_zero(f(1)); }
 

@@ -18,10 +18,10 @@ import jobs  # noqa: E402
 
 RANKS = 2
 RUN_TIMEOUT = 120
-# (name, fractions of the first file's outstanding items still outstanding at each kill
+# (name, fractions of the most outstanding items seen still outstanding at each kill
 # (one kill per run; 1.0: as soon as the first file is written), ranks of the last run,
 # which completes).
-SCENARIOS = [("start", [1.0], 2), ("early", [0.7], 2), ("late", [0.2], 2), ("twice", [0.6, 0.5], 3)]
+SCENARIOS = [("start", [1.0], 2), ("early", [0.7], 2), ("late", [0.25], 2), ("twice", [0.6, 0.5], 3)]
 
 
 def run_to_end(thom, mpiexec, args, log, what, ranks=RANKS):
@@ -34,11 +34,18 @@ def run_to_end(thom, mpiexec, args, log, what, ranks=RANKS):
 def run_and_kill(thom, mpiexec, args, out, fraction, log, what):
     proc = jobs.start(mpiexec, RANKS, [thom] + args + ["--quiet"], log)
     _, first = jobs.wait_for(proc, out, lambda status, n: True, RUN_TIMEOUT, what)
-    limit = fraction * first
-    jobs.wait_for(proc, out, lambda status, n: status == "running" and n <= limit, RUN_TIMEOUT, what)
+    # A sweep's outstanding items grow as cells are refined: the fraction is of the most
+    # seen so far, so that "late" still comes before the (fast) last children are done.
+    most = [first]
+
+    def ready(status, n):
+        most[0] = max(most[0], n)
+        return status == "running" and n <= fraction * most[0]
+
+    jobs.wait_for(proc, out, ready, RUN_TIMEOUT, what)
     jobs.kill_job(proc)
     status, n = jobs.state(out)
-    print(f"  {what}: killed with {n} of {first} items outstanding (file status {status})")
+    print(f"  {what}: killed with {n} items outstanding (first file {first}, most {most[0]}; file status {status})")
     if status != "running":
         raise jobs.TestFailure(f"{what}: file status {status!r} after SIGKILL, expected 'running'")
 
