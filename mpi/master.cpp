@@ -38,10 +38,15 @@ bool process_gone(int pid) {
 }
 
 // A worker holds up to kDepth items: the one it runs and the next ones, already in its
-// mailbox, so that it never waits a round trip between two items. Items and results
+// mailbox, so that it never waits a round trip between two items (many sweep items take
+// 0.1 ms, less than the master's nap). Measured (tests/bench/run_scaling, 400 cells):
+// depth 1 and a 0.3 ms nap, 2 workers 1.44x over 1 worker; depth 8 and a 1 ms nap, 1.87x. Items and results
 // travel in order between two ranks, so results arrive in the order the items were sent
 // and a Donation always concerns the front item.
-constexpr std::size_t kDepth = 2;
+constexpr std::size_t kDepth = 8;
+// The master's nap when its mailbox is empty. Workers hold their next item, so it costs
+// them nothing; on a machine with fewer cores than ranks every wake-up preempts a worker.
+constexpr std::chrono::microseconds kNap{1000};
 
 struct WorkerState {
   int pid = 0;
@@ -192,9 +197,9 @@ int Master::run_distributed() {
     }
 
     const double t = now_seconds();
-    // Hand out work: first to idle workers, then one item ahead to busy ones while the
-    // queue holds more than one item per worker (at the end, items stay here for
-    // whoever is idle first).
+    // Hand out work: first to idle workers, then items ahead to busy ones, one round per
+    // depth, while the queue holds more than one item per worker (at the end, items stay
+    // here for whoever is idle first).
     auto give = [&](int i) {
       const WorkItem item = job_.pop();
       world_->send(i, protocol::kItem, protocol::Item{item, job_.cell_params(item.cell)});
@@ -253,7 +258,7 @@ int Master::run_distributed() {
       progress.update(job_.progress(), live, elapsed());
       last_progress = t;
     }
-    if (!got) std::this_thread::sleep_for(std::chrono::microseconds(300));
+    if (!got) std::this_thread::sleep_for(kNap);
   }
   const double t = now_seconds();
   for (int i = 1; i < n; ++i) {

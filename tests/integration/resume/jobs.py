@@ -93,7 +93,7 @@ def wait_for(proc, path, ready, timeout, what):
 
 
 # Rewritten often, so that a test finds many states of a short job to interrupt.
-FREQUENT_OUTPUT = "[output]\nflush_seconds = 0.05\ncheckpoint_seconds = 0.05\n"
+FREQUENT_OUTPUT = "[output]\nflush_seconds = 0.01\ncheckpoint_seconds = 0.01\n"
 
 
 def job_config(case_cfg, workdir, name):
