@@ -19,8 +19,8 @@ namespace {
 // J = the whole torus (continuation needs J without border).
 const char* const kPi = "3.14159265358979323846264338327950288";
 
-thom::SearchSettings torus_settings() {
-  thom::SearchSettings s = paper_settings(1e-2, false);
+thom::SearchSettings torus_settings(double precision = 1e-2) {
+  thom::SearchSettings s = paper_settings(precision, false);
   s.theta2 = s.theta3 = decimal_hull(std::string("-") + kPi, kPi);
   return s;
 }
@@ -35,6 +35,8 @@ reference::CensusOptions torus_census() {
 // A cell: fixed decimals, and d3 (and d4) as decimal ranges ("" for a point).
 struct Cell {
   std::string name, d2, r2, d3_lo, d3_hi, d4_lo, d4_hi;
+  std::string r3 = "0";
+  double precision = 1e-2;  // of the regularity search
 };
 
 std::string exact(double v) {  // every digit of a double (the oracle parses it exactly)
@@ -47,6 +49,7 @@ thom::Parameters parameters_of(const Cell& c) {
   thom::Parameters p;
   p.d2 = decimal(c.d2);
   p.r2 = decimal(c.r2);
+  p.r3 = decimal(c.r3);
   p.d3 = decimal_hull(c.d3_lo, c.d3_hi);
   p.d4 = decimal_hull(c.d4_lo, c.d4_hi);
   return p;
@@ -54,7 +57,7 @@ thom::Parameters parameters_of(const Cell& c) {
 
 reference::Design design(const Cell& c, const std::string& d3, const std::string& d4) {
   reference::Design d;
-  d.d2 = c.d2, d.r2 = c.r2, d.d3 = d3, d.d4 = d4;
+  d.d2 = c.d2, d.r2 = c.r2, d.r3 = c.r3, d.d3 = d3, d.d4 = d4;
   return d;
 }
 
@@ -73,7 +76,7 @@ TEST_P(ProvedCell, TheCountHoldsAtEveryDrawnManipulatorAndTheBoxesHoldTheCentres
   const Cell& c = GetParam();
   const thom::Parameters box = parameters_of(c);
   double seconds = 0.0;
-  const thom::CaseReport r = run_case(box, torus_settings(), &seconds);
+  const thom::CaseReport r = run_case(box, torus_settings(c.precision), &seconds);
   std::cout << c.name << ": " << r.cusps.size() << " cusps, " << r.cusp_undecided.size() << " undecided, "
             << seconds << " s\n";
   ASSERT_TRUE(r.cusps_at_centre);
@@ -103,12 +106,14 @@ TEST_P(ProvedCell, TheCountHoldsAtEveryDrawnManipulatorAndTheBoxesHoldTheCentres
 }
 
 // Cells of 0.1 × 0.1 of the (d3, d4) chart at d2 = 1, r2 = 0.5 (4 cusps around the
-// paper's case e; 0 cusps at small d3, d4), and a 1-parameter cell of case a's family.
+// paper's case e; 0 cusps at small d3, d4), a 1-parameter cell of case a's family, and
+// the box 1e-2 wide in d3 and d4 around the paper's case b (r3 = 0.5: no symmetry).
 INSTANTIATE_TEST_SUITE_P(
     Continuation, ProvedCell,
     ::testing::Values(Cell{"four_cusps_near_e", "1", "0.5", "1.5", "1.6", "0.7", "0.8"},
                       Cell{"no_cusps", "1", "0.5", "0.6", "0.7", "0.3", "0.4"},
-                      Cell{"case_a_family", "1", "1", "2", "2", "1.3", "1.5"}),
+                      Cell{"case_a_family", "1", "1", "2", "2", "1.3", "1.5"},
+                      Cell{"around_case_b", "1", "1", "1.995", "2.005", "1.495", "1.505", "0.5", 3e-3}),
     [](const auto& info) { return info.param.name; });
 
 TEST(Continuation, ACellAcrossACountChangeIsNotProved) {
