@@ -7,7 +7,6 @@
 #include <cstdio>
 #include <deque>
 #include <fstream>
-#include <optional>
 #include <thread>
 
 #include <boost/mpi.hpp>
@@ -39,8 +38,10 @@ bool process_gone(int pid) {
 
 // A worker holds up to kDepth items: the one it runs and the next ones, already in its
 // mailbox, so that it never waits a round trip between two items (many sweep items take
-// 0.1 ms, less than the master's nap). Measured (tests/bench/run_scaling, 400 cells):
-// depth 1 and a 0.3 ms nap, 2 workers 1.44x over 1 worker; depth 8 and a 1 ms nap, 1.87x. Items and results
+// 0.1 ms, less than the master's nap). Measured (tests/bench/run_scaling, 400 cells, 2
+// workers, over serial / over 1 worker): one item per request 1.44x / 2.1x (1 worker
+// then 47% slower than serial), depth 2 and a 0.3 ms nap 1.31x / 1.49x, depth 8 and a
+// 1 ms nap 1.51x / 1.87x. Items and results
 // travel in order between two ranks, so results arrive in the order the items were sent
 // and a Donation always concerns the front item.
 constexpr std::size_t kDepth = 8;

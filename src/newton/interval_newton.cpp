@@ -4,7 +4,6 @@
 #include <stdexcept>
 
 namespace thom {
-namespace {
 
 template <int N>
 bool preconditioner(const IMatrix<N>& jac, Eigen::Matrix<double, N, N>& y) {
@@ -15,6 +14,10 @@ bool preconditioner(const IMatrix<N>& jac, Eigen::Matrix<double, N, N>& y) {
   y = lu.inverse();
   return y.allFinite();
 }
+template bool preconditioner<2>(const IMatrix<2>&, Eigen::Matrix<double, 2, 2>&);
+template bool preconditioner<4>(const IMatrix<4>&, Eigen::Matrix<double, 4, 4>&);
+
+namespace {
 
 // The image N(X) of the operator, and whether it lies in the interior of X.
 template <int N>

@@ -24,6 +24,11 @@ struct NewtonResult {
 };
 
 /// One operator application on X (with F'(X) supplied, so callers may reuse it).
+/// Y = the inverse of the midpoint of `jac` (the operators' preconditioner); false when
+/// that midpoint is singular or not finite.
+template <int N>
+bool preconditioner(const IMatrix<N>& jac, Eigen::Matrix<double, N, N>& y);
+
 template <int N>
 NewtonResult<N> newton_step(const SquareSystem<N>& sys, const Box<N>& x, const IMatrix<N>& jac,
                             NewtonOperator op);

@@ -1,7 +1,5 @@
 #include "search/regularity_search.hpp"
 
-#include <cmath>
-
 #include "arith/constants.hpp"
 #include "arith/interval_eigen.hpp"
 #include "newton/interval_newton.hpp"
@@ -19,16 +17,13 @@ bool may_vanish(const IVector<2>& f) { return contains_zero(f(0)) && contains_ze
 
 Interval det(const IMatrix<2>& a) { return a(0, 0) * a(1, 1) - a(0, 1) * a(1, 0); }
 
-// Every matrix of `a` is nonsingular: det a ∌ 0, or det(Y·a) ∌ 0 with Y the inverse of
-// the midpoint matrix (Y·a is near the identity, so its enclosure is far tighter).
+// Every matrix of `a` is nonsingular: det a ∌ 0, or det(Y·a) ∌ 0 with Y the Newton
+// preconditioner (Y·a is near the identity, so its enclosure is far tighter; any
+// nonsingular Y would do: Y·a regular ⇒ a regular).
 bool regular(const IMatrix<2>& a) {
   if (!contains_zero(det(a))) return true;
-  const Eigen::Matrix2d m = midpoint<2>(a);
-  const double d = m(0, 0) * m(1, 1) - m(0, 1) * m(1, 0);
-  if (!(d != 0.0) || !std::isfinite(d)) return false;
   Eigen::Matrix2d y;
-  y << m(1, 1) / d, -m(0, 1) / d, -m(1, 0) / d, m(0, 0) / d;  // any Y will do: Y·a regular ⇒ a regular
-  return y.allFinite() && !contains_zero(det(mul<2>(y, a)));
+  return preconditioner<2>(a, y) && !contains_zero(det(mul<2>(y, a)));
 }
 
 }  // namespace
