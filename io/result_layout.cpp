@@ -43,7 +43,7 @@ void same_rows(const std::string& group, std::initializer_list<std::size_t> rows
 }
 
 Undecided reason_at(const std::string& path, std::int8_t r) {
-  if (r < 0 || r > 3) throw h5::LayoutError("'" + path + "' holds an unknown reason " + std::to_string(r));
+  if (r < 0 || r > static_cast<int>(Undecided::InternalMotion)) throw h5::LayoutError("'" + path + "' holds an unknown reason " + std::to_string(r));
   return static_cast<Undecided>(r);
 }
 
@@ -187,10 +187,11 @@ void UndecidedColumns::read(hid_t f, const std::string& g) {
 // ---- internal motion
 
 void InternalMotionColumns::add(const Interval& theta2, const Interval& band, const Interval& line_theta3,
-                                std::int32_t in_cell) {
+                                bool band_set_aside, std::int32_t in_cell) {
   put(joint, theta2);
   put(joint, band);
   put(line, line_theta3);
+  put_value(set_aside, band_set_aside ? 1 : 0);
   put_value(cell, in_cell);
 }
 Interval InternalMotionColumns::band_at(std::size_t i) const { return interval_at(joint.row(i) + 2); }
@@ -198,13 +199,17 @@ Interval InternalMotionColumns::line_at(std::size_t i) const { return interval_a
 void InternalMotionColumns::write(hid_t f, const std::string& g) const {
   h5::write_table(f, g + "/joint", joint);
   h5::write_table(f, g + "/line", line);
+  h5::write_table(f, g + "/set_aside", set_aside);
   h5::write_table(f, g + "/cell", cell);
+  h5::write_attribute(f, g + "/set_aside", "meaning",
+                      "1: the band was left out of the searches and reported undecided; 0: the band is the line, searched through");
 }
 void InternalMotionColumns::read(hid_t f, const std::string& g) {
   joint = h5::read_table<double>(f, g + "/joint", {2, 2});
   line = h5::read_table<double>(f, g + "/line", {2});
+  set_aside = h5::read_table<std::int8_t>(f, g + "/set_aside", {});
   cell = h5::read_table<std::int32_t>(f, g + "/cell", {});
-  same_rows(g, {joint.rows(), line.rows(), cell.rows()});
+  same_rows(g, {joint.rows(), line.rows(), set_aside.rows(), cell.rows()});
 }
 
 // ---- singular set

@@ -14,7 +14,7 @@ namespace thom {
 
 inline constexpr const char* kFormatName = "thom-1";
 inline constexpr const char* kParameterNames = "d2,d3,d4,r2,r3,beta2,beta3";
-inline constexpr const char* kReasonMeaning = "0 at precision, 1 degenerate root, 2 on a border, 3 count may change in the cell";
+inline constexpr const char* kReasonMeaning = "0 at precision, 1 degenerate root, 2 on a border, 3 count may change in the cell, 4 internal motion";
 inline constexpr const char* kStatusMeaning = "0 proved, 1 boundary, 2 undecided, 3 refined";
 inline constexpr const char* kCuspProofMeaning =
     "0 cusp boxes hold for the whole cell, 1 count by continuation: cusp boxes of the cell centre";
@@ -83,9 +83,11 @@ struct UndecidedColumns {
 struct InternalMotionColumns {
   Table<double> joint{{2, 2}}, line{{2}};
   Table<std::int32_t> cell;
+  Table<std::int8_t> set_aside;
 
   /// The band spans `theta2` (all of J) and the band's θ3-interval.
-  void add(const Interval& theta2, const Interval& band, const Interval& line_theta3, std::int32_t in_cell);
+  void add(const Interval& theta2, const Interval& band, const Interval& line_theta3, bool band_set_aside,
+           std::int32_t in_cell);
   std::size_t size() const { return cell.values.size(); }
   Interval band_at(std::size_t i) const;
   Interval line_at(std::size_t i) const;

@@ -99,6 +99,7 @@ class Reader {
       InternalMotion& im = cell(motion.cell.values[i], "/internal_motion/cell").internal_motion;
       im.lines.push_back(motion.line_at(i));
       im.bands.push_back(motion.band_at(i));
+      im.set_aside = im.set_aside || motion.set_aside.values[i] != 0;
     }
     SingularSetColumns singular;
     singular.read(f_, "/singular_set");

@@ -146,7 +146,7 @@ void write_results(hid_t f, const RunRecord& run, const ConfigFacts& facts) {
     cells.add(c);
     const InternalMotion& im = c.internal_motion;
     for (std::size_t k = 0; k < im.bands.size(); ++k)
-      motion.add(facts.theta2, im.bands[k], im.lines[k], cell);
+      motion.add(facts.theta2, im.bands[k], im.lines[k], im.set_aside, cell);
     const std::vector<Box<2>> image = images(c);
     for (std::size_t k = 0; k < c.singular_set.size(); ++k) singular.add(c.singular_set[k], image[k], cell);
     if (!c.complete) continue;  // only resolved answers are results

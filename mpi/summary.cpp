@@ -23,8 +23,14 @@ void print_case(std::ostream& out, const RunRecord& run, const CellState& c) {
   if (im.lines.empty()) {
     out << "internal motion: none\n";
   } else {
-    out << "internal motion: " << im.lines.size() << " line(s), searched outside bands";
-    for (const Interval& b : im.bands) out << fmt(" theta3 in [%.9f, %.9f]", lo(b), hi(b));
+    out << "internal motion: " << im.lines.size() << " line(s)";
+    if (im.set_aside) {
+      out << ", bands set aside unsearched (counts not proved):";
+      for (const Interval& b : im.bands) out << fmt(" theta3 in [%.9f, %.9f]", lo(b), hi(b));
+    } else {
+      out << " (searched through; roots on them are no cusps or nodes):";
+      for (const Interval& l : im.lines) out << fmt(" theta3 in [%.9f, %.9f]", lo(l), hi(l));
+    }
     out << "\n";
   }
   if (r.cusps_searched) {
@@ -37,7 +43,7 @@ void print_case(std::ostream& out, const RunRecord& run, const CellState& c) {
   }
   if (r.nodes_searched) {
     out << "nodes: " << r.nodes.size() << (r.nodes_proved() ? " (proved; nothing undecided)" : " certified, ")
-        << (r.nodes_proved() ? "" : std::to_string(r.node_undecided.size()) + " boxes undecided")
+        << (r.nodes_proved() ? "" : std::to_string(r.node_undecided.size() + r.pair_undecided.size()) + " boxes undecided")
         << fmt("   [%.3f s, %.0f boxes]\n", r.node_seconds, static_cast<double>(r.node_stats.boxes));
     for (std::size_t i = 0; i < r.nodes.size(); ++i)
       out << "  n" << i + 1 << "  " << point(r.nodes[i].first) << " & " << point(r.nodes[i].second) << "   "

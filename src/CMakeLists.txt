@@ -19,6 +19,7 @@ add_library(thom_core STATIC
   search/regularity_search.cpp
   search/internal_motion.cpp
   search/joint_domain.cpp
+  search/line_roots.cpp
   search/node_search.cpp
   search/pair_search.cpp
   search/pair_test.cpp

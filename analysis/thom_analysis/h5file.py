@@ -21,7 +21,7 @@ DEFAULT_JOINT_BOX = ((-3.1415, 3.1415), (-3.1415, 3.1415))
 CASE_DATASETS = {
     "cusps": {"joint": (2, 2), "workspace": (2, 2), "cell": ()},
     "nodes": {"joint": (2, 2, 2), "workspace": (2, 2), "ball": (4, 2), "proof": (), "cell": ()},
-    "internal_motion": {"joint": (2, 2), "line": (2,), "cell": ()},
+    "internal_motion": {"joint": (2, 2), "line": (2,), "set_aside": (), "cell": ()},
     "indeterminate": {"cusp": (2, 2), "cusp_reason": (), "cusp_cell": (),
                       "node": (4, 2), "node_reason": (), "node_cell": (),
                       "pair": (4, 2), "pair_reason": (), "pair_cell": ()},

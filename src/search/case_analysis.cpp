@@ -41,8 +41,8 @@ CaseAnalysis::CaseAnalysis(const Parameters& params, const SearchSettings& setti
       pair_(readings_),
       cover_(readings_, settings.search_nodes ? settings.cover_depth : 0),  // used by the node search only
       im_(internal_motion_of(map_, settings)),
-      domain_(settings.theta2, settings.theta3, im_.bands) {
-  if (!settings.search_cusps || settings.search_nodes || !im_.lines.empty() || !covers_circle(settings.theta2) ||
+      domain_(settings.theta2, settings.theta3, im_.set_aside ? im_.bands : std::vector<Interval>{}) {
+  if (!settings.search_cusps || settings.search_nodes || im_.set_aside || !covers_circle(settings.theta2) ||
       !covers_circle(settings.theta3))
     return;
   swept_ = interval_parameters(params);

@@ -42,8 +42,8 @@ class CaseAnalysis {
   const InternalMotion& internal_motion() const { return im_; }
 
   /// Cusp counts of this parameter box by continuation (regularity_search.hpp): when
-  /// the box has one or two interval parameters, no internal motion, J is the whole
-  /// torus and only cusps are asked for. The cusp search then runs on the centre manipulator, and Regular items
+  /// the box has one or two interval parameters, no band set aside for internal motion,
+  /// J is the whole torus and only cusps are asked for. The cusp search then runs on the centre manipulator, and Regular items
   /// prove that its count holds for the whole box.
   bool by_continuation() const { return swept_.has_value(); }
   /// The system the cusp items search: the box's, or its centre's by continuation.

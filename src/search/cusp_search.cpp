@@ -1,5 +1,6 @@
 #include "search/cusp_search.hpp"
 
+#include "search/line_roots.hpp"
 #include "search/newton_branch.hpp"
 
 namespace thom {
@@ -56,7 +57,17 @@ void CuspProblem::certify(const Box<2>& unique, SearchStats& stats) {
     for (int j = 0; j < 2; ++j)
       if (!contains_zero(rd.df(i, j))) df_nonzero = true;
   if (w_nonzero && df_nonzero) {
-    // Df·w = 0 with w ≠ 0 makes Df singular; outside the bands that means σ = 0.
+    if (!off_lines(sys_, tight(1))) {
+      // On an internal-motion line H = Df·w has roots that are no cusps.
+      if (cusp_root_on_line(sys_, unique)) {
+        ++stats.excluded;
+        return;
+      }
+      ++stats.indeterminate;
+      undecided.push_back({tight, Undecided::InternalMotion});
+      return;
+    }
+    // Df·w = 0 with w ≠ 0 makes Df singular; off the lines that means σ = 0.
     if (domain_.locate_band(unique) != Where::Outside) {
       ++stats.indeterminate;
       undecided.push_back({tight, Undecided::Boundary});

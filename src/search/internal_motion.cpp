@@ -65,8 +65,9 @@ InternalMotion find_internal_motion(const KinematicMap& map, const Interval& the
     else
       im.lines.push_back(f);
   }
+  im.set_aside = !map.det_factors() && !im.lines.empty();
   for (const Interval& line : im.lines) {
-    const double half = 0.5 * std::max(band_width - width(line), 0.0);
+    const double half = im.set_aside ? 0.5 * std::max(band_width - width(line), 0.0) : 0.0;
     im.bands.push_back(line + symmetric(half));
   }
   return im;

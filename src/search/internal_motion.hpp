@@ -1,7 +1,12 @@
 // Internal motion: the tip on joint axis 2, p_x(θ3) = p_y(θ3) = 0 (ALGORITHM.md §2).
-// Each such θ3 is a whole line of joint space mapped to one workspace point; no square
-// system has isolated roots there, so the line is enclosed in one thin band and the
-// searches run outside it.
+// Each such θ3 is a whole line of joint space mapped to one workspace point; det Df and
+// the cusp system vanish all along it.
+//
+// When p_y ≡ 0 (r3 = β3 = 0) det Df = p_x·σ factors and the searches use σ: they run
+// through the lines, and a root found on a line is proved to lie on it (line_roots.hpp)
+// or reported. Nothing is set aside: each band is its line's enclosure. Otherwise a line
+// is an accident of the parameters (isolated designs); its band is set aside unsearched
+// and reported as undecided (Undecided::InternalMotion), so no count is claimed.
 #pragma once
 
 #include <vector>
@@ -13,9 +18,11 @@ namespace thom {
 struct InternalMotion {
   std::vector<Interval> lines;  // θ3-enclosures of the lines (for every parameter)
   std::vector<Interval> bands;  // θ3-intervals of the bands around them
+  bool set_aside = false;       // the bands are left out of the searches (and reported)
 };
 
-/// Lines with θ3 in `theta3`; each band is its line widened to at least `band_width`.
+/// Lines with θ3 in `theta3`. When det Df factors, each band is its line; otherwise it
+/// is the line widened to at least `band_width`, and set aside.
 InternalMotion find_internal_motion(const KinematicMap& map, const Interval& theta3,
                                     double band_width);
 

@@ -26,6 +26,15 @@ bool regular(const IMatrix<2>& a) {
   return preconditioner<2>(a, y) && !contains_zero(det(mul<2>(y, a)));
 }
 
+// Where a box meets an internal-motion line (det Df = p_x·σ), the roots of H = Df·w on
+// the line stay on it: there H = (∂f/∂θ3)·w2, so with ∂f/∂θ3 ≠ 0 they are the zeros of
+// w2 = ∂σ/∂θ2 along the line — none when w2 ≠ 0, else regular roots of the system
+// (w2, p_x), whose Jacobian is triangular: ∂w2/∂θ2 ≠ 0 and ∂p_x/∂θ3 ≠ 0.
+bool line_roots_stay(const CuspSystem::Reading& rd) {
+  const bool col2_nonzero = !contains_zero(rd.df(0, 1)) || !contains_zero(rd.df(1, 1));
+  return col2_nonzero && (!contains_zero(rd.w(1)) || (!contains_zero(rd.dw2) && !contains_zero(rd.dpx)));
+}
+
 }  // namespace
 
 bool covers_circle(const Interval& theta) {
@@ -64,13 +73,18 @@ void RegularityProblem::process(const Box<4>& b, std::vector<Box<4>>& children, 
     ++stats.excluded;
     return;
   }
+  // Settled (the header's cases, for every parameter of the box): (b) σ ≠ 0, no cusp
+  // here; (c) every root is regular with Df ≠ 0, and off the lines or, where the box
+  // meets a line, the roots on it stay on it.
+  if (!contains_zero(rd.sigma)) {
+    ++stats.excluded;
+    return;
+  }
   const IMatrix<2> jac = sys.jacobian(x);
   bool df_nonzero = false;
   for (int i = 0; i < 2; ++i)
     for (int k = 0; k < 2; ++k) df_nonzero = df_nonzero || !contains_zero(rd.df(i, k));
-  // Settled: Df is regular (a root here has w = 0: never a cusp), or every root here is
-  // regular with Df ≠ 0, for every parameter of the box.
-  if (!contains_zero(det(rd.df)) || (df_nonzero && regular(jac))) {
+  if (df_nonzero && regular(jac) && (!sys_.det_factors() || !contains_zero(rd.px) || line_roots_stay(rd))) {
     ++stats.excluded;  // settled: nothing here can change the count
     return;
   }

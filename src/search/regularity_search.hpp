@@ -1,18 +1,22 @@
 // Cusp counts over a parameter box by continuation (the discriminant argument).
 //
-// Let J be the whole torus (no border) and P a box of parameters, without internal
-// motion. The cusps of p are the roots of the cusp system F(θ, p) = Df·w with w ≠ 0 and
-// Df ≠ 0. This search covers J × P with boxes each of which is proved either (a) free of
-// roots of F, (b) to have Df nonsingular (so every root there has w = 0: not a cusp), or
-// (c) to have ∂F/∂θ nonsingular and Df ≠ 0 (every root there is regular). Then the set C
-// of pairs (cusp, p) is closed: a limit of cusps lies in a (c) box, is a regular root of F,
-// and w cannot vanish there (at a regular root with w = 0 the root set near it is the
-// path of a critical point of σ, w = 0 all along). By the implicit function theorem C is,
-// near each point, the graph of a continuous θ(p); C compact, P connected: C → P is a
-// covering, so every p of P has the same number of cusps. The count at the centre of P,
-// proved by a point search, holds for the whole box. Boxes are (θ2, θ3, q1, q2), q the
-// (at most two) parameters that are intervals; where neither holds at the precision the
-// box is reported: there the count may change.
+// Let J be the whole torus (no border) and P a box of parameters, with no band set aside
+// for internal motion. The cusps of p are the roots of the cusp system F(θ, p) = Df·w
+// with w ≠ 0, Df ≠ 0 and off the internal-motion lines {p_x = 0} (only when
+// det Df = p_x·σ factors; line_roots.hpp). This search covers J × P with boxes each of
+// which is proved either (a) free of roots of F, (b) to have σ ≠ 0 (no cusp: cusps lie on
+// σ = 0), or (c) to have ∂F/∂θ nonsingular and Df ≠ 0 (every root there is regular), and
+// either p_x ≠ 0 or the roots of F on the line stay on it (∂f/∂θ3 ≠ 0 and ∂σ/∂θ2 ≠ 0, or
+// the system (∂σ/∂θ2, p_x) regular: then near a root on the line every root of F is on
+// the line). Then the set C of pairs (cusp, p) is closed: a limit of cusps lies in a (c)
+// box, is a regular root of F, off the lines (near a root on a line all roots are on
+// it), and w cannot vanish there (at a regular root with w = 0 the root set near it is
+// the path of a critical point of σ, w = 0 all along). By the implicit function theorem
+// C is, near each point, the graph of a continuous θ(p); C compact, P connected: C → P
+// is a covering, so every p of P has the same number of cusps. The count at the centre
+// of P, proved by a point search, holds for the whole box. Boxes are (θ2, θ3, q1, q2), q
+// the (at most two) parameters that are intervals; where neither holds at the precision
+// the box is reported: there the count may change.
 #pragma once
 
 #include <array>

@@ -7,6 +7,7 @@
 #include "arith/trig.hpp"
 #include "newton/interval_newton.hpp"
 #include "search/ball_domain.hpp"
+#include "search/line_roots.hpp"
 #include "systems/pair_system.hpp"
 
 namespace thom {
@@ -192,6 +193,16 @@ CaseReport CaseCollector::resolve(const CaseAnalysis& analysis) const {
   rep.node_undecided = node_undecided;
   rep.pair_undecided = pair_undecided;
   rep.cusps = merge_cusps(cusps, rep.cusp_undecided);
+  // Bands set aside around internal-motion lines were not searched (internal_motion.hpp):
+  // cusps there, and node pairs with a point there, are unknown.
+  const InternalMotion& im = analysis.internal_motion();
+  if (im.set_aside)
+    for (const Interval& band : im.bands) {
+      const Box<2> strip(s.theta2, band);
+      if (s.search_cusps) rep.cusp_undecided.push_back({strip, Undecided::InternalMotion});
+      if (s.search_nodes)
+        rep.pair_undecided.push_back({PairSystem::join(strip, Box<2>(s.theta2, s.theta3)), Undecided::InternalMotion});
+    }
 
   const JointDomain& dom = analysis.domain();
   std::vector<BallRoot> roots = ball_roots;
@@ -200,12 +211,20 @@ CaseReport CaseCollector::resolve(const CaseAnalysis& analysis) const {
   std::vector<int> cusp_hits(rep.cusps.size(), 0);
   std::vector<NodeRecord> candidates;
   // A certified pair of distinct singular points with one image: a node if both points
-  // are in J and outside the bands.
-  auto consider = [&](Box<2> plus, Box<2> minus, const Box<4>& proof, bool by_pair) {
+  // are in J, outside the bands and off the internal-motion lines (two points of one
+  // line have one image too: proved so, they are no node; line_roots.hpp).
+  auto consider = [&](Box<2> plus, Box<2> minus, const BallRoot& root, bool by_pair) {
+    const Box<4>& proof = root.tight;
     plus = JointDomain::reduce(plus);
     minus = JointDomain::reduce(minus);
     const Where wp = dom.locate(plus), wm = dom.locate(minus);
     if (wp == Where::Outside || wm == Where::Outside) return;
+    const CuspSystem& sys = analysis.cusp_system();
+    if (!off_lines(sys, plus(1)) || !off_lines(sys, minus(1))) {
+      if (!(by_pair ? pair_root_on_line(sys, root.unique) : ball_root_on_line(sys, root.unique)))
+        (by_pair ? rep.pair_undecided : rep.node_undecided).push_back({proof, Undecided::InternalMotion});
+      return;
+    }
     const Where bp = dom.locate_band(plus), bm = dom.locate_band(minus);
     if (bp == Where::Inside || bm == Where::Inside) return;
     if (wp != Where::Inside || wm != Where::Inside || bp != Where::Outside || bm != Where::Outside) {
@@ -240,13 +259,13 @@ CaseReport CaseCollector::resolve(const CaseAnalysis& analysis) const {
     }
     Box<2> plus, minus;
     pair_points(b.tight, plus, minus);
-    consider(plus, minus, b.tight, false);
+    consider(plus, minus, b, false);
   }
   std::vector<BallRoot> pairs = pair_roots;
   std::sort(pairs.begin(), pairs.end(),
             [](const BallRoot& a, const BallRoot& b) { return box_less<4>(a.tight, b.tight); });
   for (const BallRoot& p : pairs)
-    consider(Box<2>(p.tight(0), p.tight(1)), Box<2>(p.tight(2), p.tight(3)), p.tight, true);
+    consider(Box<2>(p.tight(0), p.tight(1)), Box<2>(p.tight(2), p.tight(3)), p, true);
   for (const int h : cusp_hits) rep.ball_roots_at_cusps += h > 0 ? 1 : 0;
   if (s.search_nodes)
     for (const int h : cusp_hits) rep.cusps_without_ball_root += h == 0 ? 1 : 0;

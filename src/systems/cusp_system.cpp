@@ -9,9 +9,14 @@ CuspSystem::CuspSystem(const KinematicMap& map)
   const TrigPoly w2 = map.dsigma(0);
   const TrigPoly F1 = map.df(0, 0) * w1 + map.df(0, 1) * w2;
   const TrigPoly F2 = map.df(1, 0) * w1 + map.df(1, 1) * w2;
+  // p_x, ∂p_x/∂θ3 and ∂w2/∂θ2 only serve to place roots relative to the lines.
+  const bool lines = map.det_factors();
   bundle_ = TrigBundle({F1, F2, F1.derivative(0), F1.derivative(1), F2.derivative(0),
                         F2.derivative(1), map.sigma(), w1, w2, map.df(0, 0), map.df(0, 1),
-                        map.df(1, 0), map.df(1, 1), map.f(0), map.f(1)});
+                        map.df(1, 0), map.df(1, 1), map.f(0), map.f(1),
+                        lines ? map.axis2_offset(0) : TrigPoly(),
+                        lines ? map.axis2_offset(0).derivative(1) : TrigPoly(),
+                        lines ? w2.derivative(0) : TrigPoly()});
 }
 
 namespace {
@@ -50,6 +55,7 @@ CuspSystem::Reading CuspSystem::read_with(const Box<2>& box, At at) const {
   r.w = IVector<2>(at(kW1, h), at(kW2, h));
   r.df << at(kDf11, h), at(kDf12, h), at(kDf21, h), at(kDf22, h);
   r.image = IVector<2>(at(kRho2, h), at(kZ, h));
+  if (!sigma_is_det_) r.px = at(kPx, h), r.dpx = at(kDpx, h), r.dw2 = at(kDw2, h);
   // Df·w (and det Df) also as products of the enclosures of their factors: along the
   // singular curve these are often much tighter than the expanded polynomials. Both
   // enclose the same real range, so their intersection does too.

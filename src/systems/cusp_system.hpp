@@ -23,11 +23,18 @@ class CuspSystem final : public SquareSystem<2> {
     IVector<2> w;      // (−σ_θ3, σ_θ2)
     IMatrix<2> df;     // Df
     IVector<2> image;  // f = (ρ², z)
+    // Only when det Df = p_x·σ factors (internal motion possible; line_roots.hpp):
+    Interval px;       // p_x(θ3): the internal-motion lines are its zeros
+    Interval dpx;      // ∂p_x/∂θ3
+    Interval dw2;      // ∂w2/∂θ2 = ∂²σ/∂θ2²
   };
   Reading read(const Box<2>& box) const;
 
   /// f = (ρ², z) over a box.
   IVector<2> image(const Box<2>& box) const;
+
+  /// det Df = p_x(θ3)·σ: the Reading's px, dpx, dw2 are meaningful.
+  bool det_factors() const { return !sigma_is_det_; }
 
   /// The same system for the parameters of a sub-box of the map's box only (tighter,
   /// and without rebuilding the polynomials). Valid while this system lives.
@@ -51,7 +58,7 @@ class CuspSystem final : public SquareSystem<2> {
   IMatrix<2> jacobian_with(const Box<2>& box, At at) const;
 
   enum Poly { kF1, kF2, kJ11, kJ12, kJ21, kJ22, kSigma, kW1, kW2, kDf11, kDf12, kDf21, kDf22,
-              kRho2, kZ, kCount };
+              kRho2, kZ, kPx, kDpx, kDw2, kCount };
   TrigBundle bundle_;
   std::array<Interval, kParamCount> centre_;
   bool sigma_is_det_;  // σ = det Df (else σ = G, det Df = p_x·G)

@@ -1,0 +1,43 @@
+// Roots that lie on an internal-motion line. When det Df = p_x(θ3)·σ factors, the
+// searches run through the lines {p_x = 0} (internal_motion.hpp), and two kinds of
+// certified roots may sit on a line without being cusps or nodes:
+//  - the cusp system H = Df·w (w = ∇σ rotated): on a line the column ∂f/∂θ2 = p_x·v
+//    vanishes, so H = (∂f/∂θ3)·∂σ/∂θ2 there, and H has isolated roots where ∂σ/∂θ2 = 0;
+//  - the ball and pair systems: two points of one line where σ = 0 (the curve {σ = 0}
+//    crosses the line twice) have one image, the line's single workspace point.
+// Each proof below shows, for every parameter of the box, a root of that kind inside a
+// box where the system's root is unique — so the unique root is that one: on the line.
+// Every root is then either proved off the lines (p_x ≠ 0 on its box), proved on one,
+// or reported (Undecided::InternalMotion).
+#pragma once
+
+#include <optional>
+
+#include "arith/box.hpp"
+#include "systems/cusp_system.hpp"
+
+namespace thom {
+
+/// p_x ≠ 0 on θ3 for every parameter (always true when det Df does not factor).
+bool off_lines(const CuspSystem& sys, const Interval& theta3);
+
+/// An enclosure of the single line in θ3 (one zero of p_x there, for every parameter),
+/// proved by interval Newton; nothing when not proved.
+std::optional<Interval> line_in(const CuspSystem& sys, const Interval& theta3);
+
+/// The cusp system's root in `unique` (a box where it is unique) lies on a line.
+bool cusp_root_on_line(const CuspSystem& sys, const Box<2>& unique);
+
+/// Two points of one line with σ = 0: (a2, line) ∈ a and (b2, line) ∈ b.
+struct LinePair {
+  Interval line, a2, b2;
+};
+/// Proves, for every parameter, a pair of points of one line in a × b where σ = 0.
+std::optional<LinePair> pair_on_line(const CuspSystem& sys, const Box<2>& a, const Box<2>& b);
+
+/// The root of system (3) in `unique` (pair coordinates: θ2, θ3 of a, then of b), or of
+/// the ball system in `unique` (ball coordinates), is such a pair of one line.
+bool pair_root_on_line(const CuspSystem& sys, const Box<4>& unique);
+bool ball_root_on_line(const CuspSystem& sys, const Box<4>& unique);
+
+}  // namespace thom
