@@ -41,7 +41,7 @@ std::string home_of(const std::string& key) {
   if (parameter_index(key) >= 0) return "manipulator";
   if (listed(kSearchKeys, key)) return "search";
   if (listed(kOutputKeys, key)) return "output";
-  if (key == "refine_depth") return "sweep";
+  if (key == "refine_depth" || key == "verify") return "sweep";
   return "";
 }
 
@@ -89,6 +89,10 @@ void read_output(JobConfig& c, const ConfigSite& at, const std::string& v) {
 void read_sweep(JobConfig& c, const ConfigSite& at, const std::string& v) {
   if (at.key == "refine_depth") {
     c.sweep.refine_depth = read_integer(at, v, 0);
+    return;
+  }
+  if (at.key == "verify") {
+    c.verify = read_integer(at, v, 0);
     return;
   }
   const int p = parameter_index(at.key);

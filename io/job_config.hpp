@@ -23,6 +23,7 @@ struct JobConfig {
   double flush_seconds = 10.0;          // result file rewritten at least this often
   double checkpoint_seconds = 60.0;     // outstanding work saved at least this often
   SweepSpec sweep;
+  int verify = 0;  // [sweep] verify: point designs solved in every proved sweep cell
 };
 
 /// "FILE:LINE: key 'KEY': MESSAGE" (line 0 when the whole file is at fault).

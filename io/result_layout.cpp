@@ -242,6 +242,9 @@ void CellColumns::add(const CellState& c) {
   put_value(complete, c.complete ? 1 : 0);
   put_value(searched, c.report.cusps_searched ? (c.report.cusps_at_centre ? 2 : 1) : 0);
   put_value(searched, c.report.nodes_searched ? 1 : 0);
+  put_value(role, static_cast<int>(c.role));
+  put_value(verifies, c.verifies);
+  put_value(sample, c.sample);
   put(cusp_stats, c.report.cusp_stats);
   put(node_stats, c.report.node_stats);
 }
@@ -262,6 +265,11 @@ CellState CellColumns::at(std::size_t i) const {
   c.report.cusps_searched = searched.row(i)[0] != 0;
   c.report.cusps_at_centre = searched.row(i)[0] == 2;
   c.report.nodes_searched = searched.row(i)[1] != 0;
+  const int r = role.values[i];
+  if (r < 0 || r > 1) throw h5::LayoutError("'/cells/role' holds an unknown role " + std::to_string(r));
+  c.role = static_cast<CellRole>(r);
+  c.verifies = verifies.values[i];
+  c.sample = sample.values[i];
   c.report.cusp_stats = stats_at(cusp_stats.row(i));
   c.report.node_stats = stats_at(node_stats.row(i));
   return c;
@@ -277,10 +285,14 @@ void CellColumns::write(hid_t f, const std::string& g) const {
   h5::write_table(f, g + "/status", status);
   h5::write_table(f, g + "/complete", complete);
   h5::write_table(f, g + "/searched", searched);
+  h5::write_table(f, g + "/role", role);
+  h5::write_table(f, g + "/verifies", verifies);
+  h5::write_table(f, g + "/sample", sample);
   h5::write_table(f, g + "/cusp_stats", cusp_stats);
   h5::write_table(f, g + "/node_stats", node_stats);
   h5::write_attribute(f, g + "/params", "names", kParameterNames);
   h5::write_attribute(f, g + "/status", "meaning", kStatusMeaning);
+  h5::write_attribute(f, g + "/role", "meaning", kRoleMeaning);
   h5::write_attribute(f, g + "/cusp_stats", "columns", kStatsColumns);
   h5::write_attribute(f, g + "/node_stats", "columns", kStatsColumns);
   h5::write_attribute(f, g + "/searched", "columns", "cusps,nodes");
@@ -298,11 +310,14 @@ void CellColumns::read(hid_t f, const std::string& g) {
   status = h5::read_table<std::int8_t>(f, g + "/status", {});
   complete = h5::read_table<std::int8_t>(f, g + "/complete", {});
   searched = h5::read_table<std::int8_t>(f, g + "/searched", {2});
+  role = h5::read_table<std::int8_t>(f, g + "/role", {});
+  verifies = h5::read_table<std::int32_t>(f, g + "/verifies", {});
+  sample = h5::read_table<std::int32_t>(f, g + "/sample", {});
   cusp_stats = h5::read_table<std::uint64_t>(f, g + "/cusp_stats", {6});
   node_stats = h5::read_table<std::uint64_t>(f, g + "/node_stats", {6});
   same_rows(g, {params.rows(), seconds.rows(), search_seconds.rows(), parent.rows(), depth.rows(),
                 ball_roots_at_cusps.rows(), cusps_without_ball_root.rows(), status.rows(), complete.rows(),
-                searched.rows(), cusp_stats.rows(), node_stats.rows()});
+                searched.rows(), role.rows(), verifies.rows(), sample.rows(), cusp_stats.rows(), node_stats.rows()});
 }
 
 // ---- sweep summary
@@ -340,6 +355,52 @@ void SweepColumns::write(hid_t f, const std::string& g) const {
   h5::write_attribute(f, g + "/params", "names", names);
   h5::write_attribute(f, g + "/full_params", "names", kParameterNames);
   h5::write_attribute(f, g + "/status", "meaning", kStatusMeaning);
+}
+
+// ---- verification designs
+
+void VerifyColumns::add(const VerifyRecord& v) {
+  for (int p = 0; p < 7; ++p) put(params, v.design[p]);
+  put_value(seconds, v.seconds);
+  put_value(cell, v.cell);
+  put_value(sample, v.sample);
+  put_value(cusps, v.cusps);
+  put_value(nodes, v.nodes);
+  put_value(verdict, static_cast<int>(v.verdict));
+}
+VerifyRecord VerifyColumns::at(std::size_t i) const {
+  VerifyRecord v;
+  for (int p = 0; p < 7; ++p) v.design[p] = interval_at(params.row(i) + 2 * p);
+  v.seconds = seconds.values[i];
+  v.cell = cell.values[i];
+  v.sample = sample.values[i];
+  v.cusps = cusps.values[i];
+  v.nodes = nodes.values[i];
+  const int d = verdict.values[i];
+  if (d < 0 || d > 2) throw h5::LayoutError("'/verify/verdict' holds an unknown verdict " + std::to_string(d));
+  v.verdict = static_cast<Verdict>(d);
+  return v;
+}
+void VerifyColumns::write(hid_t f, const std::string& g) const {
+  h5::write_table(f, g + "/params", params);
+  h5::write_table(f, g + "/seconds", seconds);
+  h5::write_table(f, g + "/cell", cell);
+  h5::write_table(f, g + "/sample", sample);
+  h5::write_table(f, g + "/cusps", cusps);
+  h5::write_table(f, g + "/nodes", nodes);
+  h5::write_table(f, g + "/verdict", verdict);
+  h5::write_attribute(f, g + "/params", "names", kParameterNames);
+  h5::write_attribute(f, g + "/verdict", "meaning", kVerdictMeaning);
+}
+void VerifyColumns::read(hid_t f, const std::string& g) {
+  params = h5::read_table<double>(f, g + "/params", {7, 2});
+  seconds = h5::read_table<double>(f, g + "/seconds", {});
+  cell = h5::read_table<std::int32_t>(f, g + "/cell", {});
+  sample = h5::read_table<std::int32_t>(f, g + "/sample", {});
+  cusps = h5::read_table<std::int32_t>(f, g + "/cusps", {});
+  nodes = h5::read_table<std::int32_t>(f, g + "/nodes", {});
+  verdict = h5::read_table<std::int8_t>(f, g + "/verdict", {});
+  same_rows(g, {params.rows(), seconds.rows(), cell.rows(), sample.rows(), cusps.rows(), nodes.rows(), verdict.rows()});
 }
 
 // ---- balance

@@ -21,6 +21,8 @@ inline constexpr const char* kCuspProofMeaning =
 inline constexpr const char* kBallCoordinates = "m2,m3,r,phi";
 inline constexpr const char* kPairCoordinates = "theta2_a,theta3_a,theta2_b,theta3_b";
 inline constexpr const char* kProofMeaning = "0 ball system, 1 pair system (3)";
+inline constexpr const char* kRoleMeaning = "0 sweep cell (or the single case), 1 verification design";
+inline constexpr const char* kVerdictMeaning = "0 agrees, 1 disagrees, 2 inconclusive";
 inline constexpr const char* kStatsColumns = "boxes,newton_calls,bisections,excluded,solutions,indeterminate";
 
 using h5::Table;
@@ -110,7 +112,8 @@ struct SingularSetColumns {
 struct CellColumns {
   Table<double> params{{7, 2}}, seconds, search_seconds{{2}};  // search: (cusp, node)
   Table<std::int32_t> parent, depth, ball_roots_at_cusps, cusps_without_ball_root;
-  Table<std::int8_t> status, complete, searched{{2}};
+  Table<std::int32_t> verifies, sample;  // verification cells: the cell verified, the design's index
+  Table<std::int8_t> status, complete, searched{{2}}, role;
   Table<std::uint64_t> cusp_stats{{6}}, node_stats{{6}};
 
   void add(const CellState& c);
@@ -131,6 +134,19 @@ struct SweepColumns {
   explicit SweepColumns(std::vector<int> swept_parameters);
   void add(const CellState& c);
   void write(hid_t f, const std::string& group) const;
+};
+
+/// Finished verification designs (/verify), one row per design.
+struct VerifyColumns {
+  Table<double> params{{7, 2}}, seconds;
+  Table<std::int32_t> cell, sample, cusps, nodes;
+  Table<std::int8_t> verdict;
+
+  void add(const VerifyRecord& v);
+  std::size_t size() const { return cell.values.size(); }
+  VerifyRecord at(std::size_t i) const;
+  void write(hid_t f, const std::string& group) const;
+  void read(hid_t f, const std::string& group);
 };
 
 /// Per-rank load balance (/balance), counters of the donations as its attributes.

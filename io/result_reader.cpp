@@ -40,6 +40,7 @@ class Reader {
     read_root();
     read_cells();
     read_results();
+    read_verify();
     if (run_.is_sweep) read_sweep_names();
     run_.balance = read_balance(f_, "/balance");
     read_checkpoint();
@@ -49,6 +50,14 @@ class Reader {
  private:
   hid_t f_;
   RunRecord run_;
+
+  std::size_t sweep_cells_ = 0;  // rows of /cells before the verification cells
+
+  const CellState& sweep_cell(std::int32_t index, const std::string& table) {
+    if (index < 0 || static_cast<std::size_t>(index) >= sweep_cells_)
+      throw h5::LayoutError("'" + table + "' refers to sweep cell " + std::to_string(index) + ", which does not exist");
+    return run_.cells[index];
+  }
 
   CellState& cell(std::int32_t index, const std::string& table) {
     if (index < 0 || static_cast<std::size_t>(index) >= run_.cells.size())
@@ -74,6 +83,26 @@ class Reader {
     for (std::size_t i = 0; i < cells.size(); ++i) run_.cells.push_back(cells.at(i));
     for (const CellState& c : run_.cells)
       if (c.parent != -1) cell(c.parent, "/cells/parent");
+    // Sweep cells first, then verification cells of complete proved sweep cells.
+    for (std::size_t i = 0; i < run_.cells.size(); ++i) {
+      const CellState& c = run_.cells[i];
+      if (c.role == CellRole::Sweep) {
+        if (i != sweep_cells_++) throw h5::LayoutError("'/cells/role': a sweep cell after a verification cell");
+        continue;
+      }
+      const CellState& v = sweep_cell(c.verifies, "/cells/verifies");
+      if (!v.complete || v.status != CellStatus::Proved)
+        throw h5::LayoutError("'/cells/verifies': cell " + std::to_string(c.verifies) + " is not proved");
+    }
+  }
+
+  void read_verify() {
+    VerifyColumns verify;
+    verify.read(f_, "/verify");
+    for (std::size_t i = 0; i < verify.size(); ++i) {
+      run_.verified.push_back(verify.at(i));
+      sweep_cell(run_.verified.back().cell, "/verify/cell");
+    }
   }
 
   void read_results() {
@@ -113,8 +142,8 @@ class Reader {
         throw h5::LayoutError("'/sweep/params' names an unknown parameter '" + printable(name) + "'");
     const auto params =
         h5::read_table<double>(f_, "/sweep/params", {static_cast<hsize_t>(run_.sweep_parameters.size()), 2});
-    if (params.rows() != run_.cells.size())
-      throw h5::LayoutError("'/sweep/params' and '/cells' have different lengths");
+    if (params.rows() != sweep_cells_)
+      throw h5::LayoutError("'/sweep/params' and the sweep cells of '/cells' have different lengths");
   }
 
   void read_checkpoint() {

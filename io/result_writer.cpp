@@ -40,17 +40,33 @@ ConfigFacts facts_of(const RunRecord& run) {
   return f;
 }
 
+// Sweep cells come first; verification cells not yet finished follow them.
+std::int64_t sweep_cell_count(const RunRecord& run) {
+  std::int64_t n = 0;
+  for (const CellState& c : run.cells) n += c.role == CellRole::Sweep ? 1 : 0;
+  return n;
+}
+
 void check_cells(const RunRecord& run) {
   const auto n = static_cast<std::int64_t>(run.cells.size());
   for (const WorkItem& w : run.outstanding)
     if (w.cell < 0 || w.cell >= n)
       throw h5::WriteError("work item " + std::to_string(w.id) + " belongs to no cell");
+  const std::int64_t sweep_cells = sweep_cell_count(run);
   for (std::size_t i = 0; i < run.cells.size(); ++i) {
     const CellState& c = run.cells[i];
     if (c.parent < -1 || c.parent >= n) throw h5::WriteError("the parent of cell " + std::to_string(i) + " is not a cell");
     if (c.internal_motion.lines.size() != c.internal_motion.bands.size())
       throw h5::WriteError("cell " + std::to_string(i) + " has internal-motion lines without bands");
+    const bool verification = c.role == CellRole::Verification;
+    if (verification != (static_cast<std::int64_t>(i) >= sweep_cells))
+      throw h5::WriteError("verification cell " + std::to_string(i) + " does not come after every sweep cell");
+    if (verification && (c.verifies < 0 || c.verifies >= sweep_cells))
+      throw h5::WriteError("verification cell " + std::to_string(i) + " verifies no sweep cell");
   }
+  for (const VerifyRecord& v : run.verified)
+    if (v.cell < 0 || v.cell >= sweep_cells)
+      throw h5::WriteError("a verification design refers to no sweep cell");
 }
 
 std::vector<int> swept_parameters(const RunRecord& run) {
@@ -68,6 +84,7 @@ void write_root_attributes(hid_t f, const RunRecord& run, const ConfigFacts& fac
   double cusp_seconds = 0.0, node_seconds = 0.0;
   bool any = false, cusps_proved = true, nodes_proved = true;
   for (const CellState& c : run.cells) {
+    if (c.role != CellRole::Sweep) continue;  // verification work is no result of the job
     // A complete cell's report supersedes its raw results (which may be dropped).
     cusp += c.complete ? c.report.cusp_stats : c.collected.cusp_stats;
     node += c.complete ? c.report.node_stats : c.collected.node_stats;
@@ -98,6 +115,10 @@ void write_root_attributes(hid_t f, const RunRecord& run, const ConfigFacts& fac
   h5::write_attribute(f, "/", "cusp_precision", facts.cusp_precision);
   h5::write_attribute(f, "/", "node_precision", facts.node_precision);
   h5::write_attribute(f, "/", "sweep", static_cast<std::int8_t>(run.is_sweep));
+  const VerifyTally t = tally_verification(run);
+  h5::write_attribute(f, "/", "verify_checked", static_cast<std::uint64_t>(t.checked));
+  h5::write_attribute(f, "/", "verify_disagreements", static_cast<std::uint64_t>(t.disagreements));
+  h5::write_attribute(f, "/", "verify_inconclusive", static_cast<std::uint64_t>(t.inconclusive));
 }
 
 // /parameters: the box of the whole job, the hull of its cells.
@@ -106,7 +127,7 @@ void write_parameters(hid_t f, const RunRecord& run) {
   for (int p = 0; p < 7; ++p) {
     double l = std::numeric_limits<double>::quiet_NaN(), h = l;
     for (std::size_t i = 0; i < run.cells.size(); ++i) {
-      const Interval& x = run.cells[i].params[p];
+      const Interval& x = run.cells[i].params[p];  // verification designs lie inside cells
       l = i == 0 ? lo(x) : std::min(l, lo(x));
       h = i == 0 ? hi(x) : std::max(h, hi(x));
     }
@@ -144,6 +165,7 @@ void write_results(hid_t f, const RunRecord& run, const ConfigFacts& facts) {
     const CellState& c = run.cells[i];
     const auto cell = static_cast<std::int32_t>(i);
     cells.add(c);
+    if (c.role != CellRole::Sweep) continue;  // only /cells and the checkpoint hold it
     const InternalMotion& im = c.internal_motion;
     for (std::size_t k = 0; k < im.bands.size(); ++k)
       motion.add(facts.theta2, im.bands[k], im.lines[k], cell);
@@ -164,9 +186,13 @@ void write_results(hid_t f, const RunRecord& run, const ConfigFacts& facts) {
   singular.write(f, "/singular_set");
   if (run.is_sweep) {
     SweepColumns sweep(swept_parameters(run));
-    for (const CellState& c : run.cells) sweep.add(c);
+    for (const CellState& c : run.cells)
+      if (c.role == CellRole::Sweep) sweep.add(c);
     sweep.write(f, "/sweep");
   }
+  VerifyColumns verify;
+  for (const VerifyRecord& v : run.verified) verify.add(v);
+  verify.write(f, "/verify");
 }
 
 void write_checkpoint(hid_t f, const RunRecord& run) {

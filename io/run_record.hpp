@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -21,6 +22,20 @@ enum class CellStatus : std::int8_t {
   Refined = 3,    // split into finer cells, which carry the answer
 };
 
+/// What a cell is for. Verification cells ([sweep] verify = N) are point designs drawn
+/// inside a proved sweep cell and solved as single robots; they are no sweep cells.
+enum class CellRole : std::int8_t {
+  Sweep = 0,         // the single case, or a cell of the sweep grid or its refinement
+  Verification = 1,  // a design checking the counts of the proved cell `verifies`
+};
+
+/// A verification design against its cell (/verify/verdict).
+enum class Verdict : std::int8_t {
+  Agrees = 0,        // fully proved, same counts as the cell
+  Disagrees = 1,     // fully proved, other counts: the cell's proof is wrong somewhere
+  Inconclusive = 2,  // the design's own search left something undecided
+};
+
 struct CellState {
   Parameters params;        // the cell's parameter box
   std::int32_t parent = -1;  // index of the cell it was refined from
@@ -32,6 +47,20 @@ struct CellState {
   InternalMotion internal_motion;
   std::vector<Box<2>> singular_set;  // joint boxes covering {σ = 0} ∪ bands, if asked
   double seconds = 0.0;     // summed over its items
+  CellRole role = CellRole::Sweep;
+  std::int32_t verifies = -1;  // Verification: index of the proved cell it checks
+  std::int32_t sample = -1;    // Verification: index of the design among that cell's
+};
+
+/// A finished verification design (/verify).
+struct VerifyRecord {
+  Parameters design;          // the swept parameters single doubles, the others as in the cell
+  std::int32_t cell = -1;     // index of the proved sweep cell
+  std::int32_t sample = 0;    // index of the design among the cell's
+  std::int32_t cusps = -1;    // the design's counts; -1: that search did not run
+  std::int32_t nodes = -1;
+  Verdict verdict = Verdict::Inconclusive;
+  double seconds = 0.0;
 };
 
 struct RankBalance {
@@ -57,11 +86,30 @@ struct RunRecord {
   double wall_seconds = 0.0;       // over all runs of the job (resumes add up)
   bool is_sweep = false;
   std::vector<std::string> sweep_parameters;  // names of the swept parameters
-  std::vector<CellState> cells;               // one for a single case
+  std::vector<CellState> cells;  // one for a single case; verification cells not finished
+                                 // come last, after every sweep cell
+  std::vector<VerifyRecord> verified;  // finished verification designs
   Balance balance;
   // The checkpoint: every item handed out or queued and not completed.
   std::uint64_t next_item_id = 0;
   std::vector<WorkItem> outstanding;
 };
+
+/// The verification designs of a record, counted (root attributes, summary, exit status).
+struct VerifyTally {
+  std::size_t checked = 0, cells = 0, disagreements = 0, inconclusive = 0;
+};
+inline VerifyTally tally_verification(const RunRecord& run) {
+  VerifyTally t;
+  std::set<std::int32_t> cells;
+  for (const VerifyRecord& v : run.verified) {
+    ++t.checked;
+    cells.insert(v.cell);
+    if (v.verdict == Verdict::Disagrees) ++t.disagreements;
+    if (v.verdict == Verdict::Inconclusive) ++t.inconclusive;
+  }
+  t.cells = cells.size();
+  return t;
+}
 
 }  // namespace thom

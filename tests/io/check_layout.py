@@ -106,6 +106,32 @@ def check_case_e(path, data, reference):
             fail(f"{path}: {name} has a reversed interval")
 
 
+def check_verify(path, is_sweep):
+    """Verification designs are no sweep cells; /verify rows fit their cells."""
+    with h5py.File(path, "r") as f:
+        role = f["cells/role"][()]
+        if is_sweep and len(f["sweep/status"]) != np.count_nonzero(role == 0):
+            fail(f"{path}: /sweep has {len(f['sweep/status'])} rows, /cells {np.count_nonzero(role == 0)} sweep cells")
+        if np.any(np.diff(role) < 0):
+            fail(f"{path}: a sweep cell after a verification cell in /cells/role {role.tolist()}")
+        meaning = f["verify/verdict"].attrs.get("meaning")
+        if (meaning.decode() if isinstance(meaning, bytes) else meaning) != "0 agrees, 1 disagrees, 2 inconclusive":
+            fail(f"{path}: /verify/verdict meaning {meaning!r}")
+        cell, params = f["verify/cell"][()], f["verify/params"][()]
+        if len(cell) and (cell.min() < 0 or cell.max() >= np.count_nonzero(role == 0)):
+            fail(f"{path}: /verify/cell {cell.tolist()} refers to no sweep cell")
+        if is_sweep and not len(cell):
+            fail(f"{path}: the sample sweep has no /verify rows")
+        checked = f.attrs["verify_checked"]
+        bad = f.attrs["verify_disagreements"]
+        unsure = f.attrs["verify_inconclusive"]
+        verdict = f["verify/verdict"][()]
+        if (checked, bad, unsure) != (len(verdict), np.count_nonzero(verdict == 1), np.count_nonzero(verdict == 2)):
+            fail(f"{path}: root verify attributes ({checked}, {bad}, {unsure}) differ from /verify/verdict {verdict}")
+        if len(params) and not np.all(params[..., 0] <= params[..., 1]):
+            fail(f"{path}: /verify/params has a reversed interval")
+
+
 def main():
     if len(sys.argv) != 5:
         sys.exit(__doc__)
@@ -114,7 +140,9 @@ def main():
     if len(datasets) < 30 or len(attributes) < 10:
         fail(f"{fmt}: read only {len(datasets)} datasets and {len(attributes)} attributes")
     check_file(sweep, datasets, attributes, True)
+    check_verify(sweep, True)
     data = check_file(single, datasets, attributes, False)
+    check_verify(single, False)
     check_case_e(single, data, json.load(open(ref_path)))
     for msg in failures:
         print(msg)

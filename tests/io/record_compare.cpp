@@ -106,6 +106,19 @@ void same_cell(const CellState& a, const CellState& b, const Path& at) {
   same_list(a.internal_motion.bands, b.internal_motion.bands, at + ".internal_motion.bands", same_interval);
   same_list(a.singular_set, b.singular_set, at + ".singular_set", same_box2);
   same(a.seconds, b.seconds, at + ".seconds");
+  EXPECT_EQ(static_cast<int>(a.role), static_cast<int>(b.role)) << at;
+  EXPECT_EQ(a.verifies, b.verifies) << at;
+  EXPECT_EQ(a.sample, b.sample) << at;
+}
+
+void same_verified(const VerifyRecord& a, const VerifyRecord& b, const Path& at) {
+  for (int p = 0; p < 7; ++p) same(a.design[p], b.design[p], at + ".design." + std::string(Parameters::kNames[p]));
+  EXPECT_EQ(a.cell, b.cell) << at;
+  EXPECT_EQ(a.sample, b.sample) << at;
+  EXPECT_EQ(a.cusps, b.cusps) << at;
+  EXPECT_EQ(a.nodes, b.nodes) << at;
+  EXPECT_EQ(static_cast<int>(a.verdict), static_cast<int>(b.verdict)) << at;
+  same(a.seconds, b.seconds, at + ".seconds");
 }
 
 void same_item(const WorkItem& a, const WorkItem& b, const Path& at) {
@@ -136,6 +149,7 @@ void expect_same_record(const RunRecord& e, const RunRecord& a) {
   EXPECT_EQ(e.is_sweep, a.is_sweep);
   EXPECT_EQ(e.sweep_parameters, a.sweep_parameters);
   same_list(e.cells, a.cells, "cells", same_cell);
+  same_list(e.verified, a.verified, "verified", same_verified);
   same_list(e.balance.ranks, a.balance.ranks, "balance.ranks", same_rank);
   EXPECT_EQ(e.balance.requests, a.balance.requests);
   EXPECT_EQ(e.balance.donations, a.balance.donations);

@@ -133,6 +133,38 @@ RunRecord interrupted_sweep_record() {
     finish(an, cell, CellStatus::Boundary);
     r.cells.push_back(std::move(cell));
   }
+  {  // cell 3: verification design 1 of cell 0, its cusp items done, its node items outstanding
+    JobConfig c = config(kCaseF);
+    c.search.cusp_precision = 1e-4;
+    CellState cell;
+    cell.params = c.manipulator;
+    cell.role = CellRole::Verification;
+    cell.verifies = 0;
+    cell.sample = 1;
+    const CaseAnalysis an(c.manipulator, c.search);  // (its internal motion is not kept)
+    for (WorkItem& item : an.initial_items(3, id)) {
+      if (item.kind == SearchKind::Cusp) cell.collected.add(an.run(item));
+      else r.outstanding.push_back(std::move(item));
+    }
+    cell.seconds = cell.collected.cusp_seconds;
+    r.cells.push_back(std::move(cell));
+  }
+  // Finished designs of cell 0: one agrees, one inconclusive.
+  const CellState& f = r.cells[0];
+  VerifyRecord agrees;
+  agrees.design = f.params;
+  agrees.cell = 0;
+  agrees.sample = 0;
+  agrees.cusps = static_cast<std::int32_t>(f.report.cusps.size());
+  agrees.nodes = static_cast<std::int32_t>(f.report.nodes.size());
+  agrees.verdict = Verdict::Agrees;
+  agrees.seconds = 0.125;
+  VerifyRecord unsure = agrees;
+  unsure.sample = 2;
+  unsure.design.d3 = Interval(0.5000000000000001, 0.5000000000000001, true);
+  unsure.nodes = 1;
+  unsure.verdict = Verdict::Inconclusive;
+  r.verified = {agrees, unsure};
   r.next_item_id = id;
   return r;
 }

@@ -11,11 +11,13 @@ namespace thom::samples {
 /// when asked (the cusp search alone takes milliseconds).
 RunRecord case_e_record(bool search_nodes);
 
-/// A three-cell record shaped like an interrupted sweep:
+/// A four-cell record shaped like an interrupted sweep:
 ///  0: paper case f, every search done (internal motion, 2 nodes), singular-set boxes;
 ///  1: case e with coarse precisions, cusp items done and a few node items, the rest
 ///     outstanding (raw results in the checkpoint);
 ///  2: refined from cell 1 (depth 1), complete with boxes left undecided.
+///  3: a verification design of cell 0 ([sweep] verify), cusp items done, node items
+///     outstanding; two finished designs of cell 0 (agrees, inconclusive) in `verified`.
 /// The cells are point manipulators, not the grid its [sweep] line would make: only
 /// the content matters here.
 RunRecord interrupted_sweep_record();

@@ -152,6 +152,7 @@ TEST(JobConfig, SweepAxes) {
   EXPECT_EQ(c.sweep.axes[1].cells, 3);
   expect_bounds(c.sweep.axes[1].range, 0.0, mpfr_enclosure("0.7").second);
   EXPECT_EQ(c.sweep.refine_depth, 2);
+  EXPECT_EQ(c.verify, 0);  // no verification unless asked
   // The sweep wins over [manipulator]: the manipulator box is the swept range.
   expect_bounds(c.manipulator.d3, 0.5, 1.5);
   expect_bounds(c.manipulator.r3, 0.0, mpfr_enclosure("0.7").second);
@@ -281,6 +282,18 @@ TEST(JobConfigError, SweepOfUnknownParameter) {
 
 TEST(JobConfigError, NegativeRefineDepth) {
   expect_error(kManipulator + "[sweep]\nrefine_depth = -1\n", 7, "refine_depth", "at least 0");
+}
+
+TEST(JobConfig, SweepVerify) {
+  EXPECT_EQ(parse(kManipulator + "[sweep]\nd3 = [1, 2] / 2\nverify = 3\n").verify, 3);
+  EXPECT_EQ(parse(kManipulator + "[sweep]\nverify = 0\nd3 = [1, 2] / 2\n").verify, 0);
+}
+
+TEST(JobConfigError, BadVerify) {
+  expect_error(kManipulator + "[sweep]\nverify = -1\n", 7, "verify", "at least 0");
+  for (const std::string n : {"2.5", "x", "1e3", "3 designs"})
+    expect_error(kManipulator + "[sweep]\nverify = " + n + "\n", 7, "verify", "expected a whole number");
+  expect_error(kManipulator + "[search]\nverify = 2\n", 7, "verify", "it belongs in [sweep]");
 }
 
 TEST(JobConfigError, LineWithoutEquals) {

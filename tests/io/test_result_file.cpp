@@ -75,7 +75,7 @@ class ResultFile : public ::testing::Test {
 TEST_F(ResultFile, InterruptedSweepRoundTripsExactly) {
   const RunRecord run = samples::interrupted_sweep_record();
   // The sample must exercise every kind of content, or the round trip proves little.
-  ASSERT_EQ(run.cells.size(), 3u);
+  ASSERT_EQ(run.cells.size(), 4u);
   ASSERT_FALSE(run.cells[0].report.nodes.empty());
   ASSERT_FALSE(run.cells[0].internal_motion.lines.empty());
   ASSERT_FALSE(run.cells[0].singular_set.empty());
@@ -87,6 +87,10 @@ TEST_F(ResultFile, InterruptedSweepRoundTripsExactly) {
   ASSERT_FALSE(run.cells[2].report.cusps.empty());
   ASSERT_FALSE(run.cells[2].report.cusp_undecided.empty());
   ASSERT_FALSE(run.outstanding.empty());
+  ASSERT_EQ(run.cells[3].role, CellRole::Verification);  // an open verification design
+  ASSERT_GT(run.cells[3].collected.cusp_stats.boxes, 0u);
+  ASSERT_EQ(run.verified.size(), 2u);                      // and two finished ones
+  ASSERT_NE(run.verified[0].verdict, run.verified[1].verdict);
 
   const std::string file = path("sweep.h5");
   write_run_file(file, run);
@@ -248,6 +252,32 @@ TEST_F(ResultFile, RefusesFilesWithDanglingCells) {
     ASSERT_GE(H5Fclose(f), 0);
   }
   expect_refused(file, "cell 5");
+}
+
+// /verify rows and verification cells that do not fit the cells: named in the refusal.
+TEST_F(ResultFile, RefusesInconsistentVerification) {
+  const auto poke = [&](const std::string& name, const char* dataset, auto value, hid_t type) {
+    const std::string file = path(name);
+    write_run_file(file, samples::interrupted_sweep_record());
+    const hid_t f = H5Fopen(file.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+    EXPECT_GE(f, 0);
+    const hid_t d = H5Dopen2(f, dataset, H5P_DEFAULT);
+    const hid_t space = H5Dget_space(d);
+    hsize_t n = 0;
+    H5Sget_simple_extent_dims(space, &n, nullptr);
+    std::vector<decltype(value)> v(n, value);
+    EXPECT_GE(H5Dwrite(d, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()), 0);
+    H5Sclose(space);
+    H5Dclose(d);
+    EXPECT_GE(H5Fclose(f), 0);
+    return file;
+  };
+  expect_refused(poke("verdict.h5", "/verify/verdict", std::int8_t{7}, H5T_NATIVE_INT8), "unknown verdict 7");
+  expect_refused(poke("cell.h5", "/verify/cell", std::int32_t{3}, H5T_NATIVE_INT32), "sweep cell 3");
+  // Every cell a verification design: sweep cells must come first.
+  expect_refused(poke("role.h5", "/cells/role", std::int8_t{1}, H5T_NATIVE_INT8), "/cells");
+  // The open design said to verify cell 2, which is not proved.
+  expect_refused(poke("verifies.h5", "/cells/verifies", std::int32_t{2}, H5T_NATIVE_INT32), "is not proved");
 }
 
 TEST_F(ResultFile, RefusesMissingFilesAndDirectories) {
