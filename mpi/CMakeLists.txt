@@ -7,6 +7,7 @@ add_library(thom_driver STATIC
   progress.cpp
   signals.cpp
   summary.cpp
+  verification.cpp
   worker.cpp
 )
 target_include_directories(thom_driver PUBLIC ${PROJECT_SOURCE_DIR})

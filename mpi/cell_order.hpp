@@ -12,7 +12,9 @@ namespace thom {
 /// Indices of `params` in canonical order.
 std::vector<int> canonical_order(const std::vector<const Parameters*>& params, const SweepSpec& spec);
 
-/// Reorders cells (and remaps their parent links and the items that refer to them).
+/// Reorders the sweep cells, then the verification cells after them (by the cell they
+/// verify, then by sample), and the verification records likewise; remaps every index
+/// that refers to a cell (parents, verified cells, outstanding items).
 void put_in_canonical_order(RunRecord& run, const SweepSpec& spec);
 
 }  // namespace thom

@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "mpi/cell_order.hpp"
+#include "mpi/verification.hpp"
 #include "search/sweep.hpp"
 
 #ifndef THOM_VERSION
@@ -27,6 +28,7 @@ JobState::JobState(const JobConfig& config, std::pair<int, int> slice) : config_
 JobState::JobState(const JobConfig& config, RunRecord resumed) : config_(config) {
   previous_wall_ = resumed.wall_seconds;
   next_id_ = resumed.next_item_id;
+  verified_ = std::move(resumed.verified);
   for (CellState& s : resumed.cells) {
     Cell c;
     c.state = std::move(s);
@@ -61,14 +63,14 @@ void JobState::add_cell(const Parameters& p, std::int32_t parent, std::int32_t d
 
 CaseAnalysis& JobState::analysis(int cell) {
   Cell& c = cells_.at(cell);
-  if (!c.analysis) c.analysis = std::make_unique<CaseAnalysis>(c.state.params, config_.search);
+  if (!c.analysis) c.analysis = std::make_unique<CaseAnalysis>(c.state.params, cell_settings(config_, c.state.role));
   return *c.analysis;
 }
 
 void JobState::queue_items(int cell) {
   cells_[cell].queued = true;
   CaseAnalysis& a = analysis(cell);
-  cells_[cell].state.internal_motion = a.internal_motion();
+  if (cells_[cell].state.role == CellRole::Sweep) cells_[cell].state.internal_motion = a.internal_motion();
   for (WorkItem& w : a.initial_items(cell, next_id_)) {
     ++cells_[cell].open_items;
     queue_.push_back(std::move(w));
@@ -130,6 +132,7 @@ void JobState::close_item(int cell) {
 }
 
 void JobState::finish_cell(int cell) {
+  if (cells_[cell].state.role == CellRole::Verification) return finish_verification(cell);
   CaseAnalysis& a = analysis(cell);
   CellState& s = cells_[cell].state;
   s.report = s.collected.resolve(a);
@@ -139,11 +142,10 @@ void JobState::finish_cell(int cell) {
   s.complete = true;
   s.seconds = s.report.cusp_seconds + s.report.node_seconds;
   s.collected = CaseCollector();  // the report holds what is kept
-  const bool proved = (!config_.search.search_cusps || s.report.cusps_proved()) &&
-                      (!config_.search.search_nodes || s.report.nodes_proved());
   cells_[cell].analysis.reset();
-  if (proved) {
+  if (fully_proved(s.report)) {
     s.status = CellStatus::Proved;
+    if (config_.sweep.active()) add_verification_cells(cell);
   } else if (config_.sweep.active() && s.depth < config_.sweep.refine_depth) {
     s.status = CellStatus::Refined;
     const Parameters parent = s.params;
@@ -155,6 +157,39 @@ void JobState::finish_cell(int cell) {
   } else {
     s.status = CellStatus::Boundary;
   }
+}
+
+void JobState::add_verification_cells(int cell) {
+  const Parameters params = cells_[cell].state.params;  // add_cell moves cells_
+  const std::vector<Parameters> designs = verification_designs(params, config_.sweep, config_.verify);
+  for (std::size_t k = 0; k < designs.size(); ++k) {
+    add_cell(designs[k], -1, 0);
+    CellState& v = cells_.back().state;
+    v.role = CellRole::Verification;
+    v.verifies = cell;
+    v.sample = static_cast<std::int32_t>(k);
+  }
+}
+
+void JobState::finish_verification(int cell) {
+  CellState& s = cells_[cell].state;
+  s.report = s.collected.resolve(analysis(cell));
+  s.complete = true;
+  s.seconds = s.report.cusp_seconds + s.report.node_seconds;
+  s.collected = CaseCollector();
+  cells_[cell].analysis.reset();
+  const bool proved = fully_proved(s.report);
+  s.status = proved ? CellStatus::Proved : CellStatus::Boundary;
+  VerifyRecord v;
+  v.design = s.params;
+  v.cell = s.verifies;
+  v.sample = s.sample;
+  const SearchCounts counts = counts_of(s.report);
+  v.cusps = counts.cusps;
+  v.nodes = counts.nodes;
+  v.verdict = verification_verdict(counts_of(cells_.at(s.verifies).state.report), counts, proved);
+  v.seconds = s.seconds;
+  verified_.push_back(v);
 }
 
 JobState::Progress JobState::progress() const {
@@ -191,11 +226,27 @@ RunRecord JobState::snapshot(const std::string& status, double wall_seconds, int
   r.is_sweep = config_.sweep.active();
   for (const SweepAxis& a : config_.sweep.axes)
     r.sweep_parameters.emplace_back(Parameters::kNames[a.parameter]);
-  for (const Cell& c : cells_) r.cells.push_back(c.state);
+  // Finished verification cells are written as their VerifyRecord only.
+  std::vector<std::int32_t> row(cells_.size(), -1);
+  for (std::size_t i = 0; i < cells_.size(); ++i) {
+    const CellState& s = cells_[i].state;
+    if (s.role == CellRole::Verification && s.complete) continue;
+    row[i] = static_cast<std::int32_t>(r.cells.size());
+    r.cells.push_back(s);
+  }
+  for (CellState& s : r.cells) {
+    if (s.parent >= 0) s.parent = row[s.parent];
+    if (s.verifies >= 0) s.verifies = row[s.verifies];
+  }
+  for (VerifyRecord v : verified_) {
+    v.cell = row[v.cell];
+    r.verified.push_back(v);
+  }
   r.balance = balance;
   r.next_item_id = next_id_;
   for (const auto& [id, w] : running_) r.outstanding.push_back(w);
   for (const WorkItem& w : queue_) r.outstanding.push_back(w);
+  for (WorkItem& w : r.outstanding) w.cell = row[w.cell];
   // Canonical order, independent of the order in which cells were completed.
   if (r.is_sweep) put_in_canonical_order(r, config_.sweep);
   return r;

@@ -1,6 +1,11 @@
 // The master's bookkeeping, free of MPI: cells (parameter boxes) and their analyses, the
 // queue of work items, items running, results collected, refinement of sweep cells, and
 // the snapshot written to the result file. The serial driver and the MPI master share it.
+//
+// With [sweep] verify = N, every sweep cell finished Proved gets N verification cells:
+// point designs drawn inside it (verification.hpp), queued and checkpointed like any
+// cell, searched with cell_settings(config, Verification). A finished verification cell
+// becomes a VerifyRecord; it never counts as a sweep cell.
 #pragma once
 
 #include <deque>
@@ -25,6 +30,7 @@ class JobState {
 
   const JobConfig& config() const { return config_; }
   const Parameters& cell_params(int cell) const { return cells_.at(cell).state.params; }
+  CellRole cell_role(int cell) const { return cells_.at(cell).state.role; }
 
   /// Items wait in the queue; cells are queued (their analysis built) only as the queue
   /// runs low, so a sweep of thousands of cells holds few analyses at a time.
@@ -88,11 +94,15 @@ class JobState {
   void queue_items(int cell);
   void close_item(int cell);
   void finish_cell(int cell);
+  /// The verification cells of a cell just proved (queued as the queue runs low).
+  void add_verification_cells(int cell);
+  void finish_verification(int cell);
 
   JobConfig config_;
   std::vector<Cell> cells_;
   std::deque<WorkItem> queue_;
   std::map<std::uint64_t, WorkItem> running_;
+  std::vector<VerifyRecord> verified_;  // finished verification cells (`cell`: index in cells_)
   std::uint64_t next_id_ = 0;
   std::uint64_t items_done_ = 0;
   double previous_wall_ = 0.0;

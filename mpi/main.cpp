@@ -5,6 +5,8 @@
 //   thom_mpi --merge OUTPUT.h5 SLICE.h5...
 //
 // Rank 0 is the master; with one rank (or without mpirun) it searches itself.
+// Exit status: 0 done; 2 bad input; 3 done, but a verification design ([sweep] verify)
+// disagrees with its proved cell; 128 + signal (or 1) interrupted.
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -200,7 +202,7 @@ int main(int argc, char** argv) {
       world->recv(i, thom::protocol::kHello, h);
       world->send(i, thom::protocol::kStop);
     }
-    return 0;
+    return thom::exit_status(*resumed);
   }
   thom::JobState job = resumed ? thom::JobState(config, std::move(*resumed)) : thom::JobState(config, args.slice);
   thom::MasterOptions opt;
@@ -208,6 +210,7 @@ int main(int argc, char** argv) {
   opt.quiet = args.quiet;
   thom::Master m(world, job, opt);
   const int code = m.run();
-  if (code == 0) thom::print_summary(std::cout, m.record(), output);
-  return code;
+  if (code != 0) return code;
+  thom::print_summary(std::cout, m.record(), output);
+  return thom::exit_status(m.record());  // 3 when a verification design disagrees
 }

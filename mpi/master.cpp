@@ -203,7 +203,8 @@ int Master::run_distributed() {
     // here for whoever is idle first).
     auto give = [&](int i) {
       const WorkItem item = job_.pop();
-      world_->send(i, protocol::kItem, protocol::Item{item, job_.cell_params(item.cell)});
+      world_->send(i, protocol::kItem,
+                   protocol::Item{item, job_.cell_params(item.cell), job_.cell_role(item.cell)});
       if (w[i].items.empty()) {
         balance_.ranks[i].idle_seconds += t - w[i].idle_since;
         w[i].item_since = t;

@@ -23,6 +23,7 @@ int merge_slices(const std::string& output, const std::vector<std::string>& inpu
       if (f == 0) {
         merged = r;
         merged.cells.clear();
+        merged.verified.clear();
         merged.balance = Balance();
         merged.wall_seconds = 0.0;
         config = parse_config(r.config_path, r.config_text);
@@ -32,7 +33,12 @@ int merge_slices(const std::string& output, const std::vector<std::string>& inpu
       const std::int32_t offset = static_cast<std::int32_t>(merged.cells.size());
       for (CellState& c : r.cells) {
         if (c.parent >= 0) c.parent += offset;
+        if (c.verifies >= 0) c.verifies += offset;
         merged.cells.push_back(std::move(c));
+      }
+      for (VerifyRecord& v : r.verified) {
+        v.cell += offset;
+        merged.verified.push_back(v);
       }
       merged.ranks = std::max(merged.ranks, r.ranks);
       merged.wall_seconds = std::max(merged.wall_seconds, r.wall_seconds);
@@ -52,7 +58,7 @@ int merge_slices(const std::string& output, const std::vector<std::string>& inpu
     // Neighbouring slices must tile the grid exactly once.
     std::vector<const Parameters*> tops;
     for (const CellState& c : merged.cells)
-      if (c.parent < 0) tops.push_back(&c.params);
+      if (c.parent < 0 && c.role == CellRole::Sweep) tops.push_back(&c.params);
     const std::size_t expected = sweep_grid(config.manipulator, config.sweep).size();
     if (tops.size() != expected)
       throw FileError(output + ": the slices hold " + std::to_string(tops.size()) + " grid cells, the sweep has " +
@@ -69,7 +75,7 @@ int merge_slices(const std::string& output, const std::vector<std::string>& inpu
     return 2;
   }
   print_summary(std::cout, merged, output);
-  return 0;
+  return exit_status(merged);
 }
 
 }  // namespace thom

@@ -14,6 +14,7 @@
 #include <boost/serialization/string.hpp>
 #include <boost/serialization/vector.hpp>
 
+#include "io/run_record.hpp"
 #include "mpi/serialization.hpp"
 
 namespace thom::protocol {
@@ -30,8 +31,9 @@ struct Hello {
 struct Item {
   WorkItem item;
   Parameters params;  // the item's parameter box (sweep cell)
+  CellRole role = CellRole::Sweep;  // a verification design is searched with its own settings
   template <class Ar>
-  void serialize(Ar& ar, unsigned) { ar & item & params; }
+  void serialize(Ar& ar, unsigned) { ar & item & params & role; }
 };
 
 struct Donation {

@@ -5,6 +5,10 @@
 #include <string>
 #include <tuple>
 
+#include "io/job_config.hpp"
+#include "io/parameter_index.hpp"
+#include "mpi/verification.hpp"
+
 namespace thom {
 namespace {
 
@@ -50,8 +54,11 @@ void print_sweep(std::ostream& out, const CellState* cells, std::size_t n) {
   // (cusps, nodes, internal motion) of proved leaves; -1: not searched.
   std::map<std::tuple<int, int, int>, int> classes;
   int leaves = 0, proved = 0;
+  std::size_t n_sweep = 0;
   for (std::size_t i = 0; i < n; ++i) {
     const CellState& c = cells[i];
+    if (c.role != CellRole::Sweep) continue;  // a verification design, not a cell of the sweep
+    n_sweep += 1;
     if (c.status == CellStatus::Refined) continue;
     ++leaves;
     if (c.status == CellStatus::Proved) {
@@ -61,7 +68,7 @@ void print_sweep(std::ostream& out, const CellState* cells, std::size_t n) {
                  c.internal_motion.lines.empty() ? 0 : 1}];
     }
   }
-  out << "sweep: " << n << " cells, " << leaves << " leaves, " << proved << " proved, " << leaves - proved
+  out << "sweep: " << n_sweep << " cells, " << leaves << " leaves, " << proved << " proved, " << leaves - proved
       << " boundary/undecided\n";
   auto count_of = [](int n, const char* what) {
     return n < 0 ? std::string(what) + " not searched" : std::to_string(n) + " " + what;
@@ -71,15 +78,58 @@ void print_sweep(std::ostream& out, const CellState* cells, std::size_t n) {
         << (std::get<2>(k) ? ", internal motion" : "") << ": " << count << " cells\n";
 }
 
+std::string counts_text(std::int32_t cusps, std::int32_t nodes) {
+  std::string t;
+  if (cusps >= 0) t += std::to_string(cusps) + " cusps";
+  if (nodes >= 0) t += (t.empty() ? "" : ", ") + std::to_string(nodes) + " nodes";
+  return t;
+}
+
+// Designs per proved cell as the record's config asks ([sweep] verify), 0 if none.
+int verify_per_cell(const RunRecord& run) {
+  try {
+    return parse_config(run.config_path, run.config_text).verify;
+  } catch (const ConfigError&) {
+    return 0;
+  }
+}
+
+void print_verification(std::ostream& out, const RunRecord& run) {
+  const VerifyTally t = tally_verification(run);
+  if (t.checked == 0 && verify_per_cell(run) == 0) return;
+  out << "verify: " << t.checked << " designs in " << t.cells << " proved cells: " << t.disagreements
+      << " disagreements, " << t.inconclusive << " inconclusive\n";
+  for (const VerifyRecord& v : run.verified) {
+    if (v.verdict != Verdict::Disagrees) continue;
+    const CellState& cell = run.cells.at(v.cell);
+    std::string design, cell_box;
+    for (const std::string& name : run.sweep_parameters) {
+      const int p = parameter_index(name);
+      char buf[160];
+      std::snprintf(buf, sizeof buf, "%s%s = %.17g", design.empty() ? "" : ", ", name.c_str(), lo(v.design[p]));
+      design += buf;
+      std::snprintf(buf, sizeof buf, ", %s in [%.17g, %.17g]", name.c_str(), lo(cell.params[p]), hi(cell.params[p]));
+      cell_box += buf;
+    }
+    const SearchCounts claimed = counts_of(cell.report);
+    out << "VERIFY DISAGREEMENT: design " << design << " (sample " << v.sample << " of cell " << v.cell << cell_box
+        << "): the cell is proved with " << counts_text(claimed.cusps, claimed.nodes) << ", the design with "
+        << counts_text(v.cusps, v.nodes) << "\n";
+  }
+}
+
 }  // namespace
+
+int exit_status(const RunRecord& run) { return tally_verification(run).disagreements > 0 ? 3 : 0; }
 
 void print_summary(std::ostream& out, const RunRecord& run, const std::string& output_path) {
   out << "thom " << run.version << ": " << run.config_path << " (" << run.ranks << " rank"
       << (run.ranks > 1 ? "s, " + std::to_string(run.ranks - 1) + " worker" + (run.ranks > 2 ? "s" : "") : "")
       << ")\n";
-  if (run.is_sweep)
+  if (run.is_sweep) {
     print_sweep(out, run.cells.data(), run.cells.size());
-  else if (!run.cells.empty() && run.cells[0].complete)
+    print_verification(out, run);
+  } else if (!run.cells.empty() && run.cells[0].complete)
     print_case(out, run, run.cells[0]);
   char wall[64];
   std::snprintf(wall, sizeof wall, "%.2f", run.wall_seconds);

@@ -10,6 +10,7 @@
 #include <boost/mpi.hpp>
 
 #include "mpi/protocol.hpp"
+#include "mpi/verification.hpp"
 #include "search/case_analysis.hpp"
 
 namespace thom {
@@ -23,16 +24,16 @@ constexpr std::chrono::seconds kProgressEvery{5};  // also the master's sign of 
 // Analyses of recent cells (a sweep sends items of many cells).
 class AnalysisCache {
  public:
-  explicit AnalysisCache(const SearchSettings& s) : settings_(s) {}
-  const CaseAnalysis& get(int cell, const Parameters& p) {
+  explicit AnalysisCache(const JobConfig& c) : config_(c) {}
+  const CaseAnalysis& get(int cell, const Parameters& p, CellRole role) {
     auto it = cache_.find(cell);
     if (it != cache_.end()) return *it->second;
     if (cache_.size() >= 8) cache_.erase(cache_.begin());
-    return *(cache_[cell] = std::make_unique<CaseAnalysis>(p, settings_));
+    return *(cache_[cell] = std::make_unique<CaseAnalysis>(p, cell_settings(config_, role)));
   }
 
  private:
-  SearchSettings settings_;
+  JobConfig config_;
   std::map<int, std::unique_ptr<CaseAnalysis>> cache_;
 };
 
@@ -63,7 +64,7 @@ int run_worker(const mpi::communicator& world, const JobConfig& config) {
   char host[256] = {};
   gethostname(host, sizeof host - 1);
   world.send(0, protocol::kHello, protocol::Hello{static_cast<int>(getpid()), host});
-  AnalysisCache cache(config.search);
+  AnalysisCache cache(config);
   while (true) {
     const mpi::status st = wait_for_master(world);
     if (st.tag() == protocol::kStop) {
@@ -76,7 +77,7 @@ int run_worker(const mpi::communicator& world, const JobConfig& config) {
     }
     protocol::Item msg;
     world.recv(0, protocol::kItem, msg);
-    ItemRunner runner(cache.get(msg.item.cell, msg.params), msg.item);
+    ItemRunner runner(cache.get(msg.item.cell, msg.params, msg.role), msg.item);
     auto last_progress = Clock::now();
     while (!runner.step(kSlice)) {
       answer_donation_asks(world, &runner);

@@ -1,0 +1,40 @@
+// Verification of proved sweep cells ([sweep] verify = N): the N point designs drawn in
+// a proved cell, the search settings they are solved with, and the verdict of comparing
+// a design's counts with its cell's. Free of MPI and HDF5; JobState uses it.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "io/job_config.hpp"
+#include "io/run_record.hpp"
+#include "search/resolve.hpp"
+
+namespace thom {
+
+/// The `n` designs that check `cell`: each swept parameter a double drawn uniformly in the
+/// cell's range, the other parameters as in the cell. Deterministic: the generator is
+/// seeded with the bits of the cell's bounds, so the designs depend on the cell alone
+/// (not on the rank count, the order cells finish in, or a resume).
+std::vector<Parameters> verification_designs(const Parameters& cell, const SweepSpec& spec, int n);
+
+/// The settings a cell of `role` is searched with: the job's; for a verification design
+/// the same with cusp_precision at most kVerifyCuspPrecision (a coarse cell precision is
+/// for the parameter proofs; a point search that coarse may leave boxes undecided) and
+/// the job's band width kept.
+SearchSettings cell_settings(const JobConfig& config, CellRole role);
+inline constexpr double kVerifyCuspPrecision = 1e-4;
+
+/// Counts of a resolved report; -1 for a search that did not run.
+struct SearchCounts {
+  std::int32_t cusps = -1, nodes = -1;
+};
+SearchCounts counts_of(const CaseReport& report);
+/// Nothing undecided in any search that ran.
+bool fully_proved(const CaseReport& report);
+
+/// A design against its cell: inconclusive unless the design is fully proved; then
+/// agrees when every count both searched is equal, else disagrees.
+Verdict verification_verdict(const SearchCounts& cell, const SearchCounts& design, bool design_proved);
+
+}  // namespace thom

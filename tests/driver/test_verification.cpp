@@ -1,0 +1,277 @@
+// [sweep] verify = N: the verdict of a design against its cell, the designs drawn in a
+// cell, their settings, and JobState giving every proved cell N verification cells that
+// are no sweep cells, the same whatever the order items complete in, and across a resume.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <bit>
+#include <cfenv>
+#include <filesystem>
+#include <sstream>
+
+#include "io/result_file.hpp"
+#include "mpi/job_state.hpp"
+#include "mpi/summary.hpp"
+#include "mpi/verification.hpp"
+
+using namespace thom;
+
+namespace {
+
+// ---- the verdict: a small pure function
+
+TEST(VerificationVerdict, AgreesWhenProvedWithTheSameCounts) {
+  EXPECT_EQ(verification_verdict({4, 2}, {4, 2}, true), Verdict::Agrees);
+  EXPECT_EQ(verification_verdict({0, -1}, {0, -1}, true), Verdict::Agrees);
+}
+
+TEST(VerificationVerdict, DisagreesWhenProvedWithOtherCounts) {
+  // The cell's claimed count deliberately wrong: a proved design must disagree.
+  EXPECT_EQ(verification_verdict({3, 2}, {4, 2}, true), Verdict::Disagrees);
+  EXPECT_EQ(verification_verdict({4, 0}, {4, 2}, true), Verdict::Disagrees);
+  EXPECT_EQ(verification_verdict({0, -1}, {4, -1}, true), Verdict::Disagrees);
+}
+
+TEST(VerificationVerdict, InconclusiveWhenTheDesignIsNotFullyProved) {
+  EXPECT_EQ(verification_verdict({4, 2}, {4, 2}, false), Verdict::Inconclusive);
+  EXPECT_EQ(verification_verdict({3, 2}, {4, 2}, false), Verdict::Inconclusive);  // not a disagreement
+}
+
+TEST(VerificationVerdict, ComparesOnlySearchesThatRan) {
+  EXPECT_EQ(verification_verdict({4, -1}, {4, -1}, true), Verdict::Agrees);
+  EXPECT_EQ(verification_verdict({-1, 2}, {-1, 2}, true), Verdict::Agrees);
+  EXPECT_EQ(verification_verdict({-1, 2}, {-1, 1}, true), Verdict::Disagrees);
+}
+
+TEST(VerificationVerdict, CountsAndProofOfAReport) {
+  CaseReport r;
+  r.cusps_searched = true;
+  r.cusps.resize(4);
+  EXPECT_EQ(counts_of(r).cusps, 4);
+  EXPECT_EQ(counts_of(r).nodes, -1);
+  EXPECT_TRUE(fully_proved(r));
+  r.nodes_searched = true;
+  r.nodes.resize(2);
+  EXPECT_EQ(counts_of(r).nodes, 2);
+  EXPECT_TRUE(fully_proved(r));
+  r.pair_undecided.resize(1);
+  EXPECT_FALSE(fully_proved(r));
+  r.pair_undecided.clear();
+  r.cusp_undecided.resize(1);
+  EXPECT_FALSE(fully_proved(r));
+}
+
+// ---- designs and settings
+
+const std::string kSweep =
+    "[manipulator]\nd2 = 1\nd4 = 0.35\nr2 = 0.5\n"
+    "[search]\n"
+    "theta2 = [-3.14159265358979324, 3.14159265358979324]\n"
+    "theta3 = [-3.14159265358979324, 3.14159265358979324]\n"
+    "cusp_precision = 1e-2\nnodes = no\n"
+    "[sweep]\nd3 = [0.7, 1.7] / 5\n";
+
+JobConfig sweep_config(int verify, const std::string& extra = "") {
+  return parse_config("verify.cfg", kSweep + extra + "verify = " + std::to_string(verify) + "\n");
+}
+
+std::uint64_t bits(double x) { return std::bit_cast<std::uint64_t>(x); }
+
+TEST(VerificationDesigns, InsideTheCellExactAndDeterministic) {
+  const JobConfig c = parse_config("v.cfg", kSweep + "r3 = [0, 0.5] / 2\n");
+  Parameters cell = c.manipulator;
+  cell.d3 = Interval(1.1, 1.3, true);
+  cell.r3 = Interval(0.0, 0.25, true);
+  const std::vector<Parameters> a = verification_designs(cell, c.sweep, 50);
+  ASSERT_EQ(a.size(), 50u);
+  for (const Parameters& d : a) {
+    for (const int p : {1, 4}) {  // swept: single doubles inside the cell
+      EXPECT_EQ(lo(d[p]), hi(d[p]));
+      EXPECT_GE(lo(d[p]), lo(cell[p]));
+      EXPECT_LE(hi(d[p]), hi(cell[p]));
+    }
+    for (const int p : {0, 2, 3, 5, 6}) {  // the others as in the cell, bit for bit
+      EXPECT_EQ(bits(lo(d[p])), bits(lo(cell[p])));
+      EXPECT_EQ(bits(hi(d[p])), bits(hi(cell[p])));
+    }
+  }
+  // Spread over the cell, not stuck at a corner.
+  double sum = 0.0;
+  for (const Parameters& d : a) sum += (lo(d.d3) - 1.1) / 0.2;
+  EXPECT_NEAR(sum / 50, 0.5, 0.15);
+  // The same designs again, also when the caller rounds upward; a prefix for fewer.
+  std::fesetround(FE_UPWARD);
+  const std::vector<Parameters> b = verification_designs(cell, c.sweep, 50);
+  std::fesetround(FE_TONEAREST);
+  const std::vector<Parameters> first = verification_designs(cell, c.sweep, 3);
+  for (std::size_t k = 0; k < a.size(); ++k)
+    for (int p = 0; p < 7; ++p) {
+      EXPECT_EQ(bits(lo(a[k][p])), bits(lo(b[k][p])));
+      if (k < 3) EXPECT_EQ(bits(lo(a[k][p])), bits(lo(first[k][p])));
+    }
+  // Another cell, other designs.
+  Parameters next = cell;
+  next.d3 = Interval(1.3, 1.5, true);
+  EXPECT_NE(lo(verification_designs(next, c.sweep, 1)[0].r3), lo(a[0].r3));
+  EXPECT_TRUE(verification_designs(cell, c.sweep, 0).empty());
+}
+
+TEST(VerificationDesigns, SettingsOfAVerificationCell) {
+  const JobConfig c = sweep_config(2);
+  const SearchSettings sweep = cell_settings(c, CellRole::Sweep);
+  const SearchSettings verify = cell_settings(c, CellRole::Verification);
+  EXPECT_EQ(sweep.cusp_precision, 1e-2);
+  EXPECT_EQ(verify.cusp_precision, 1e-4);
+  EXPECT_EQ(verify.band(), sweep.band());  // the job's band width kept
+  EXPECT_EQ(verify.node_precision, sweep.node_precision);
+  std::string text = kSweep;
+  text.replace(text.find("cusp_precision = 1e-2"), 21, "cusp_precision = 1e-5");
+  const JobConfig fine = parse_config("v.cfg", text + "verify = 1\n");
+  EXPECT_EQ(cell_settings(fine, CellRole::Verification).cusp_precision, 1e-5);
+}
+
+// ---- JobState
+
+// Runs items until the job is finished or `stop_after_items` are done (returned); with
+// `reverse`, all items queued are taken first and completed last first, so that cells
+// finish in another order.
+std::size_t run_job(JobState& job, bool reverse = false, std::size_t stop_after_items = SIZE_MAX) {
+  std::size_t done = 0;
+  while (!job.finished() && done < stop_after_items) {
+    std::vector<WorkItem> batch;
+    while (job.has_queued() && (batch.empty() || reverse)) batch.push_back(job.pop());
+    if (reverse) std::reverse(batch.begin(), batch.end());
+    for (const WorkItem& w : batch) {
+      job.complete(w.id, job.analysis(w.cell).run(w));
+      ++done;
+    }
+  }
+  return done;
+}
+
+RunRecord finished(const JobConfig& c, bool reverse = false) {
+  JobState job(c);
+  run_job(job, reverse);
+  return job.snapshot("complete", 1.0, 1, Balance());
+}
+
+void expect_same_verification(const RunRecord& a, const RunRecord& b) {
+  ASSERT_EQ(a.verified.size(), b.verified.size());
+  for (std::size_t i = 0; i < a.verified.size(); ++i) {
+    const VerifyRecord &x = a.verified[i], &y = b.verified[i];
+    EXPECT_EQ(x.cell, y.cell);
+    EXPECT_EQ(x.sample, y.sample);
+    EXPECT_EQ(x.cusps, y.cusps);
+    EXPECT_EQ(x.verdict, y.verdict);
+    for (int p = 0; p < 7; ++p) EXPECT_EQ(bits(lo(x.design[p])), bits(lo(y.design[p])));
+  }
+}
+
+TEST(JobStateVerification, ProvedCellsGetTheirDesignsAndStaySweepCells) {
+  const int n = 3;
+  const JobConfig c = sweep_config(n);
+  const RunRecord plain = finished(sweep_config(0));
+  const RunRecord run = finished(c);
+  EXPECT_TRUE(plain.verified.empty());
+
+  // The sweep itself is untouched: same cells, statuses and counts as without verify.
+  ASSERT_EQ(run.cells.size(), plain.cells.size());
+  int proved = 0;
+  for (std::size_t i = 0; i < run.cells.size(); ++i) {
+    EXPECT_EQ(run.cells[i].role, CellRole::Sweep);  // no verification cell left
+    EXPECT_EQ(run.cells[i].status, plain.cells[i].status);
+    EXPECT_EQ(run.cells[i].report.cusps.size(), plain.cells[i].report.cusps.size());
+    proved += run.cells[i].status == CellStatus::Proved ? 1 : 0;
+  }
+  ASSERT_GT(proved, 0);
+  ASSERT_LT(proved, static_cast<int>(run.cells.size()));  // cells not proved get no designs
+
+  // N designs per proved cell, in cell then sample order, inside their cell, agreeing.
+  ASSERT_EQ(run.verified.size(), static_cast<std::size_t>(n * proved));
+  for (std::size_t i = 0; i < run.verified.size(); ++i) {
+    const VerifyRecord& v = run.verified[i];
+    const CellState& cell = run.cells.at(v.cell);
+    EXPECT_EQ(cell.status, CellStatus::Proved);
+    EXPECT_EQ(v.sample, static_cast<std::int32_t>(i % n));
+    const Parameters expected = verification_designs(cell.params, c.sweep, n)[v.sample];
+    EXPECT_EQ(bits(lo(v.design.d3)), bits(lo(expected.d3)));
+    EXPECT_EQ(lo(v.design.d3), hi(v.design.d3));
+    EXPECT_GE(lo(v.design.d3), lo(cell.params.d3));
+    EXPECT_LE(hi(v.design.d3), hi(cell.params.d3));
+    EXPECT_EQ(v.cusps, static_cast<std::int32_t>(cell.report.cusps.size()));
+    EXPECT_EQ(v.nodes, -1);
+    EXPECT_EQ(v.verdict, Verdict::Agrees);
+  }
+  // The summary counts sweep cells only, and reports the designs.
+  std::ostringstream with, without;
+  print_summary(with, run, "out.h5");
+  print_summary(without, plain, "out.h5");
+  const std::string a = with.str(), b = without.str();
+  EXPECT_EQ(a.substr(a.find("sweep:"), a.find("verify:") - a.find("sweep:")),
+            b.substr(b.find("sweep:"), b.find("written") - b.find("sweep:")));
+  EXPECT_NE(a.find("verify: " + std::to_string(n * proved) + " designs in " + std::to_string(proved) +
+                   " proved cells: 0 disagreements, 0 inconclusive\n"),
+            std::string::npos)
+      << a;
+  EXPECT_EQ(exit_status(run), 0);
+}
+
+TEST(JobStateVerification, SameDesignsWhateverTheOrderOfCompletion) {
+  const JobConfig c = sweep_config(2);
+  expect_same_verification(finished(c), finished(c, true));
+}
+
+TEST(JobStateVerification, OpenVerificationCellsSurviveAResume) {
+  const JobConfig c = sweep_config(2);
+  // Stop while verification cells are open: halfway through the items they add.
+  JobState plain(sweep_config(0)), full(c), job(c);
+  const std::size_t sweep_items = run_job(plain), all_items = run_job(full);
+  ASSERT_GT(all_items, sweep_items);
+  const RunRecord whole = full.snapshot("complete", 1.0, 1, Balance());
+  run_job(job, false, (sweep_items + all_items) / 2);
+  RunRecord cut = job.snapshot("interrupted", 1.0, 1, Balance());
+  std::size_t open = 0;
+  for (const CellState& s : cut.cells) open += s.role == CellRole::Verification ? 1 : 0;
+  ASSERT_GT(open, 0u);
+  ASSERT_FALSE(cut.verified.empty());
+  EXPECT_EQ(cut.cells.back().role, CellRole::Verification);  // after every sweep cell
+
+  const auto dir = std::filesystem::temp_directory_path() / ("thom_verify_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  const std::string file = (dir / "cut.h5").string();
+  write_run_file(file, cut);
+  JobState resumed(c, read_run_file(file));
+  std::filesystem::remove_all(dir);
+  run_job(resumed);
+  const RunRecord end = resumed.snapshot("complete", 1.0, 1, Balance());
+  EXPECT_EQ(end.cells.size(), whole.cells.size());
+  expect_same_verification(whole, end);
+}
+
+TEST(JobStateVerification, ADisagreementIsLoudAndExitsWithThree) {
+  RunRecord run = finished(sweep_config(2));
+  ASSERT_FALSE(run.verified.empty());
+  // A record in which one design was proved with another count than its cell claims.
+  VerifyRecord& v = run.verified[1];
+  const std::int32_t claimed = static_cast<std::int32_t>(run.cells[v.cell].report.cusps.size());
+  v.cusps = claimed + 2;
+  v.verdict = verification_verdict(counts_of(run.cells[v.cell].report), {v.cusps, v.nodes}, true);
+  ASSERT_EQ(v.verdict, Verdict::Disagrees);
+  run.verified[0].verdict = Verdict::Inconclusive;
+  std::ostringstream out;
+  print_summary(out, run, "out.h5");
+  const std::string s = out.str();
+  EXPECT_NE(s.find("1 disagreements, 1 inconclusive"), std::string::npos) << s;
+  char d3[64];
+  std::snprintf(d3, sizeof d3, "d3 = %.17g", lo(v.design.d3));
+  const std::string loud = "VERIFY DISAGREEMENT: design " + std::string(d3) + " (sample 1 of cell " +
+                           std::to_string(v.cell) + ", d3 in [";
+  EXPECT_NE(s.find(loud), std::string::npos) << s;
+  EXPECT_NE(s.find("the cell is proved with " + std::to_string(claimed) + " cusps, the design with " +
+                   std::to_string(claimed + 2) + " cusps\n"),
+            std::string::npos)
+      << s;
+  EXPECT_EQ(exit_status(run), 3);
+}
+
+}  // namespace
