@@ -115,6 +115,9 @@ def test_tables_give_the_file_counts(files, reports, case):
 
 def test_sweep_map_and_regions(files, reports):
     s = runs.counts(files["sweep"])["sweep"]
+    attrs = runs.counts(files["sweep"])["attrs"]
+    assert attrs["verify_disagreements"] == 0
+    assert attrs["verify_checked"] == 2 * np.sum(s["status"] == 0)
     fig = sweep_map.sweep_figure(h5file.load(files["sweep"]))
     leaves = s["status"] != h5file.REFINED
     for status in (h5file.PROVED, h5file.BOUNDARY, h5file.UNDECIDED):

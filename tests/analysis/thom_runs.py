@@ -13,7 +13,8 @@ CASES = os.environ["THOM_CASES"]
 WORK = os.environ["ANALYSIS_WORK"]
 
 # A sweep of 4 cells that takes seconds: cusps only (with nodes, or with wider cells,
-# it takes minutes: parameter intervals make the boxes slow to decide).
+# it takes minutes: parameter intervals make the boxes slow to decide); its proved cells
+# are verified by 2 point designs each (the report must read such files).
 SWEEP_CFG = """[manipulator]
 d2 = 1
 d3 = 1.5
@@ -26,6 +27,7 @@ nodes = no
 [sweep]
 d3 = [1.48, 1.52] / 2
 d4 = [0.69, 0.71] / 2
+verify = 2
 """
 
 

@@ -18,6 +18,13 @@ add_test(NAME sweep_ranks
           ${MPIEXEC_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/sweep_ranks.cfg ${CMAKE_CURRENT_BINARY_DIR}/sweep_ranks)
 set_tests_properties(sweep_ranks PROPERTIES TIMEOUT 900 LABELS integration)
 
+# ---- [sweep] verify: point designs in every proved cell, /verify checked against /sweep;
+# a crafted disagreement gives exit status 3 and its loud line (--resume, --merge)
+add_test(NAME sweep_verify
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/verify_test.py $<TARGET_FILE:thom_mpi>
+          ${MPIEXEC_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/verify_sweep.cfg ${CMAKE_CURRENT_BINARY_DIR}/sweep_verify)
+set_tests_properties(sweep_verify PROPERTIES TIMEOUT 300 LABELS integration)
+
 # ---- Checkpoint and resume (resume/): SIGKILL of the whole job at several moments then
 # --resume, equal to an uninterrupted run; damaged or foreign files given to --resume;
 # a worker killed mid-run. Each script bounds every job it starts with its own timeout.

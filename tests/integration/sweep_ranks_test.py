@@ -3,7 +3,7 @@
 without mpirun (serial), and with mpiexec -np 1, 2 and 4 (oversubscribed; 2 and 4 ranks
 are a master and 1 or 3 workers, so load balancing and donations happen), then every
 result dataset compared with the serial run (compare_results.py: /sweep tables cell by
-cell, roots, undecided boxes as sets, box counts). The sweep must have teeth: proved cells
+cell, roots, undecided boxes as sets, box counts, /verify designs row by row). The sweep must have teeth: proved cells
 with cusps, proved cells without, a refined cell and a boundary cell.
 
 usage: sweep_ranks_test.py THOM_MPI MPIEXEC SWEEP_CFG WORKDIR"""
@@ -40,7 +40,14 @@ def teeth(path):
     missing = [k for k, ok in need.items() if not ok]
     if missing:
         raise jobs.TestFailure(f"{path}: the sweep has no {', no '.join(missing)} (status {status}, cusps {cusps})")
-    print(f"{path}: {len(status)} cells, status {status.tolist()}, cusps {cusps.tolist()}")
+    # [sweep] verify = 2: two designs in every proved cell (none elsewhere), none disagreeing.
+    problems = compare_results.verification_problems(path, 2 * int(np.sum(status == 0)))
+    with h5py.File(path, "r") as f:
+        cell = f["verify/cell"][()]
+    if problems or sorted(cell.tolist()) != sorted(2 * np.flatnonzero(status == 0).tolist()):
+        raise jobs.TestFailure(f"{path}: {problems}, designs in cells {cell.tolist()}, statuses {status.tolist()}")
+    print(f"{path}: {len(status)} cells, status {status.tolist()}, cusps {cusps.tolist()}, "
+          f"{len(cell)} verification designs")
 
 
 def main():

@@ -4,7 +4,8 @@
 #   2. the same sweep through submit_sweep.sh: a 3-task job array of slices (launched with
 #      srun --mpi=pmix where SLURM has PMIx) and a dependent merge job;
 #   3. the same sweep as one case.sbatch job launched with mpirun (THOM_LAUNCH=mpirun);
-# then the /sweep datasets of 2 and 3 must equal those of 1.
+# then the /sweep and /verify datasets of 2 and 3 must equal those of 1, and no
+# verification design ([sweep] verify = 2) may disagree with its cell.
 #
 #   sweep_test.sh THOM_MPI REPO     (exit 0 pass, 1 fail, 77 skip: SLURM not installable)
 # THOM_SLURM_KEEP=1 keeps the output folder for inspection.
@@ -90,7 +91,7 @@ for ((k = 0; k < SLICES; k++)); do
   slice=$WORK/sliced/small_sweep.slice-$k-of-$SLICES.h5
   [[ -s $slice ]] || fail "slice file $slice missing"
 done
-/usr/bin/python3 "$HERE/compare_sweeps.py" --min-cells "$SLICES" \
+/usr/bin/python3 "$HERE/compare_sweeps.py" --min-cells "$SLICES" --min-designs 2 \
   "$WORK/direct.h5" "$merged" "$WORK/whole/small_sweep.h5" \
   || { print_job_logs; fail "SLURM results differ from the direct run"; }
 echo "PASS"

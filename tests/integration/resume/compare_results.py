@@ -2,7 +2,8 @@
 same job: every result dataset (roots, undecided boxes, cells, sweep tables) and every
 count attribute (boxes, Newton calls, bisections: they expose work done twice or lost)
 identical; only timings, rank counts and the load balance may differ. The candidate must
-be complete with an empty checkpoint, and hold no root twice.
+be complete with an empty checkpoint, and hold no root twice. Every file must have no
+verification design ([sweep] verify) that disagrees with its cell.
 
 usage: compare_results.py REFERENCE.h5 CANDIDATE.h5 [CANDIDATE.h5 ...]
 Exit status 0 when every candidate agrees, 1 (differences printed) otherwise.
@@ -55,8 +56,24 @@ def result_attributes(f):
     return {k: text(v) for k, v in f.attrs.items() if k not in IGNORED_ATTRIBUTES}
 
 
+def verification_problems(path, min_designs=0):
+    """[sweep] verify: no disagreement (root attribute and /verify/verdict), and at least
+    min_designs designs checked."""
+    with h5py.File(path, "r") as f:
+        verdict = f["verify/verdict"][()]
+        problems = []
+        if f.attrs["verify_disagreements"] != 0 or np.any(verdict == 1):
+            rows = np.flatnonzero(verdict == 1)
+            problems.append(f"verification designs disagree with their cells: rows {rows.tolist()} "
+                            f"of /verify (cells {f['verify/cell'][()][rows].tolist()})")
+        if f.attrs["verify_checked"] != len(verdict) or len(verdict) < min_designs:
+            problems.append(f"{len(verdict)} verification designs (verify_checked "
+                            f"{f.attrs['verify_checked']}), expected at least {min_designs}")
+        return problems
+
+
 def differences(ref_path, cand_path):
-    problems = []
+    problems = verification_problems(cand_path)
     with h5py.File(ref_path, "r") as ref, h5py.File(cand_path, "r") as cand:
         if text(cand.attrs.get("status")) != "complete":
             problems.append(f"status {cand.attrs.get('status')!r}, not 'complete'")
@@ -91,8 +108,8 @@ def main_with(paths):
         if text(f.attrs.get("status")) != "complete":
             print(f"FAIL: reference {ref} is not complete")
             return 1
-        summary = {n: len(f[n]) for n in ("cusps/cell", "nodes/cell")}
-    problems = []
+        summary = {n: len(f[n]) for n in ("cusps/cell", "nodes/cell", "verify/cell")}
+    problems = [f"{ref}: {p}" for p in verification_problems(ref)]
     for cand in paths[1:]:
         problems += differences(ref, cand)
     for p in problems:

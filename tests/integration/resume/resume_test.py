@@ -3,7 +3,7 @@
 several moments, then continued with `thom_mpi --resume`, ends with exactly the result of
 an uninterrupted run (compare_results.py: same roots, cells, box and Newton counts, so
 nothing was lost or done twice). Jobs: case e (cusps and nodes) and a small sweep with
-refinement. The moments are read from the result file (outstanding items), not guessed
+refinement and verification designs. The moments are read from the result file (outstanding items), not guessed
 from the clock; flush and checkpoint every 50 ms so that there are many states to hit.
 
 usage: resume_test.py THOM_MPI MPIEXEC CASE_E_CFG SWEEP_CFG WORKDIR
@@ -11,6 +11,9 @@ usage: resume_test.py THOM_MPI MPIEXEC CASE_E_CFG SWEEP_CFG WORKDIR
 import os
 import shutil
 import sys
+
+import h5py
+import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import compare_results  # noqa: E402
@@ -45,7 +48,10 @@ def run_and_kill(thom, mpiexec, args, out, fraction, log, what):
     jobs.wait_for(proc, out, ready, RUN_TIMEOUT, what)
     jobs.kill_job(proc)
     status, n = jobs.state(out)
-    print(f"  {what}: killed with {n} items outstanding (first file {first}, most {most[0]}; file status {status})")
+    with h5py.File(out, "r") as f:
+        open_designs, designs = int(np.sum(f["cells/role"][()] == 1)), len(f["verify/cell"])
+    print(f"  {what}: killed with {n} items outstanding (first file {first}, most {most[0]}; file status {status}; "
+          f"verification designs {open_designs} open, {designs} done)")
     if status != "running":
         raise jobs.TestFailure(f"{what}: file status {status!r} after SIGKILL, expected 'running'")
 
@@ -73,6 +79,9 @@ def main():
         reference = os.path.join(workdir, f"{job}_reference.h5")
         try:
             run_to_end(thom, mpiexec, [cfg, "-o", reference], reference + ".log", f"{job} uninterrupted")
+            # The sweep verifies its proved cells ([sweep] verify = 2): designs, no disagreement.
+            problems += [f"{reference}: {p}" for p in
+                         compare_results.verification_problems(reference, 1 if job == "sweep" else 0)]
             resumed = [scenario(thom, mpiexec, cfg, workdir, job, *s) for s in SCENARIOS]
         except jobs.TestFailure as e:
             problems.append(str(e))

@@ -35,6 +35,9 @@ def run(thom, mpiexec, cfg, workdir):
     proc = jobs.start(mpiexec, 2, [thom, cfg, "-o", reference, "--quiet"], reference + ".log")
     if jobs.wait(proc, 120, "uninterrupted run") != 0:
         raise jobs.TestFailure(f"uninterrupted run failed: {open(reference + '.log').read()[-2000:]}")
+    problems = compare_results.verification_problems(reference, 1)  # [sweep] verify = 2
+    if problems:
+        raise jobs.TestFailure(f"{reference}: {problems}")
 
     out = os.path.join(workdir, "died.h5")
     log = out + ".log"
