@@ -78,6 +78,30 @@ std::optional<JointPoint> newton_cusp(const DesignValues<Real>& p, const JointPo
   return newton<2>(system, start, options);
 }
 
+std::optional<JointPoint> newton_reduced_cusp(const DesignValues<Real>& p, const JointPoint& start,
+                                              const NewtonOptions& options) {
+  auto system = [&p](const JointPoint& x, JointPoint& value, Mat2<Real>& jac) {
+    const PointReading<Real> r = evaluate_reduced(p, x[0], x[1], 3);
+    value = r.reduced_cusp;
+    jac = r.reduced_cusp_jacobian;
+  };
+  return newton<2>(system, start, options);
+}
+
+std::optional<JointPair> newton_reduced_node(const DesignValues<Real>& p, const JointPair& start,
+                                             const NewtonOptions& options) {
+  auto system = [&p](const JointPair& x, JointPair& value, std::array<JointPair, 4>& jac) {
+    const PointReading<Real> a = evaluate_reduced(p, x[0], x[1], 2),
+                             b = evaluate_reduced(p, x[2], x[3], 2);
+    value = {a.f[0] - b.f[0], a.f[1] - b.f[1], a.g, b.g};
+    for (int i = 0; i < 2; ++i)
+      jac[i] = {a.df[i][0], a.df[i][1], -b.df[i][0], -b.df[i][1]};
+    jac[2] = {a.grad_g[0], a.grad_g[1], Real(0), Real(0)};
+    jac[3] = {Real(0), Real(0), b.grad_g[0], b.grad_g[1]};
+  };
+  return newton<4>(system, start, options);
+}
+
 std::array<Real, 4> node_system(const DesignValues<Real>& p, const JointPair& x) {
   const PointReading<Real> a = evaluate(p, x[0], x[1], 1), b = evaluate(p, x[2], x[3], 1);
   return {a.f[0] - b.f[0], a.f[1] - b.f[1], a.det, b.det};

@@ -8,7 +8,7 @@
 namespace reference {
 namespace {
 
-template <class T, int N>
+template <class T, int N, bool Reduced = false>
 PointReading<T> evaluate_order(const DesignValues<T>& p, const T& theta2, const T& theta3) {
   using std::cos, std::sin;
   using Series = Taylor<T, N>;
@@ -39,6 +39,26 @@ PointReading<T> evaluate_order(const DesignValues<T>& p, const T& theta2, const 
       if constexpr (N >= 3) r.cusp_jacobian[i] = {F.slope(0), F.slope(1)};
     }
   }
+  if constexpr (Reduced) {
+    // v = RotX(α2)·RotZ(θ2)·(0, 1, 0) = RotX(α2)·(−sin θ2, cos θ2, 0): ∂P/∂θ2 = p_x·v.
+    const TwistAngles<T> a(p);
+    const Series C2 = Series::cos_seed(c2, s2, 0), S2 = Series::sin_seed(c2, s2, 0);
+    const Vec3<Series> v = rot_x(Vec3<Series>{-S2, C2, Series(T(0))}, a.c2, a.s2);
+    const Series c[2] = {(P[0] * v[0] + P[1] * v[1]) * T(2), v[2]};
+    const Series G = c[0] * df[1][1] - c[1] * df[0][1];
+    r.px = joint2_tip(p, theta3)[0][0];
+    r.g = G.value();
+    if constexpr (N >= 2) {
+      r.grad_g = {G.slope(0), G.slope(1)};
+      const Series w1 = -G.derivative(1), w2 = G.derivative(0);
+      r.w_g = {w1.value(), w2.value()};
+      for (int i = 0; i < 2; ++i) {
+        const Series H = df[i][0] * w1 + df[i][1] * w2;
+        r.reduced_cusp[i] = H.value();
+        if constexpr (N >= 3) r.reduced_cusp_jacobian[i] = {H.slope(0), H.slope(1)};
+      }
+    }
+  }
   return r;
 }
 
@@ -50,6 +70,14 @@ PointReading<T> evaluate(const DesignValues<T>& p, const T& theta2, const T& the
   if (order <= 1) return evaluate_order<T, 1>(p, theta2, theta3);
   if (order == 2) return evaluate_order<T, 2>(p, theta2, theta3);
   return evaluate_order<T, 3>(p, theta2, theta3);
+}
+
+template <class T>
+PointReading<T> evaluate_reduced(const DesignValues<T>& p, const T& theta2, const T& theta3,
+                                 int order) {
+  if (order <= 1) return evaluate_order<T, 1, true>(p, theta2, theta3);
+  if (order == 2) return evaluate_order<T, 2, true>(p, theta2, theta3);
+  return evaluate_order<T, 3, true>(p, theta2, theta3);
 }
 
 template <class T>
@@ -78,6 +106,10 @@ ReducedDeterminant<T> reduced_determinant(const DesignValues<T>& p, const T& the
 template PointReading<double> evaluate(const DesignValues<double>&, const double&,
                                        const double&, int);
 template PointReading<Real> evaluate(const DesignValues<Real>&, const Real&, const Real&, int);
+template PointReading<double> evaluate_reduced(const DesignValues<double>&, const double&,
+                                               const double&, int);
+template PointReading<Real> evaluate_reduced(const DesignValues<Real>&, const Real&, const Real&,
+                                             int);
 template std::array<Vec2<double>, 3> joint2_tip(const DesignValues<double>&, const double&);
 template std::array<Vec2<Real>, 3> joint2_tip(const DesignValues<Real>&, const Real&);
 template ReducedDeterminant<double> reduced_determinant(const DesignValues<double>&,

@@ -145,5 +145,54 @@ TEST(PointReading, ReducedDeterminantTimesAxisOffsetIsTheDeterminant) {
   }
 }
 
+TEST(PointReading, ReducedReadingIsTheDeterminantOverTheAxisOffset) {
+  // evaluate_reduced forms G without dividing by p_x; it must agree with det/p_x and
+  // with the quotient rule, its derivatives with central differences, and on an
+  // internal-motion line (where det ≡ 0) G = (∂det/∂θ3)/p_x′ (det = p_x·G).
+  RandomDesigns gen;
+  const Real eps("1e-25"), tol("1e-40");
+  for (int trial = 0; trial < 40; ++trial) {
+    Design d = gen.general();
+    d.r3 = d.beta3 = "0";
+    const DesignValues<Real> p = d.exact();
+    ASSERT_TRUE(has_factored_determinant(p));
+    const Real t2 = gen.angle(), t3 = gen.angle();
+    const PointReading<Real> r = evaluate_reduced(p, t2, t3, 3);
+    const PointReading<Real> plain = evaluate(p, t2, t3, 3);
+    const ReducedDeterminant<Real> q = reduced_determinant(p, t2, t3);
+    EXPECT_EQ(r.det, plain.det);  // the reduced reading keeps the plain one
+    EXPECT_EQ(r.px, joint2_tip(p, t3)[0][0]);
+    EXPECT_LT(rel_error(r.g * r.px, plain.det), kTight) << d.describe();
+    EXPECT_LT(rel_error(r.g, q.value), tol) << d.describe();
+    for (int j = 0; j < 2; ++j) {
+      EXPECT_LT(rel_error(r.grad_g[j], q.grad[j]), tol) << d.describe();
+      const Real a2 = j == 0 ? t2 + eps : t2, a3 = j == 1 ? t3 + eps : t3;
+      const Real b2 = j == 0 ? t2 - eps : t2, b3 = j == 1 ? t3 - eps : t3;
+      const PointReading<Real> plus = evaluate_reduced(p, a2, a3, 3), minus = evaluate_reduced(p, b2, b3, 3);
+      auto diff = [&](const Real& u, const Real& v) { return (u - v) / (2 * eps); };
+      EXPECT_LT(rel_error(r.grad_g[j], diff(plus.g, minus.g)), tol) << d.describe();
+      for (int i = 0; i < 2; ++i)
+        EXPECT_LT(rel_error(r.reduced_cusp_jacobian[i][j], diff(plus.reduced_cusp[i], minus.reduced_cusp[i])),
+                  tol)
+            << d.describe();
+    }
+    EXPECT_EQ(r.w_g[0], -r.grad_g[1]);
+    EXPECT_EQ(r.w_g[1], r.grad_g[0]);
+    for (int i = 0; i < 2; ++i)
+      EXPECT_LT(rel_error(r.reduced_cusp[i], r.df[i][0] * r.w_g[0] + r.df[i][1] * r.w_g[1]), kTight);
+
+    // On a line p_x = 0 (if the design has one): G is finite and det's θ3-slope over p_x′.
+    if (abs(p.d3) < abs(p.d4)) {
+      const Real line = acos(-p.d3 / p.d4);  // d3 + d4 cos θ3 = 0 (β3 = 0)
+      const auto tip = joint2_tip(p, line);
+      ASSERT_LT(abs(tip[0][0]), kTight);
+      const PointReading<Real> on = evaluate_reduced(p, t2, line, 2);
+      const PointReading<Real> on_plain = evaluate(p, t2, line, 2);
+      EXPECT_LT(abs(on_plain.det), kTight);
+      EXPECT_LT(rel_error(on.g, on_plain.grad_det[1] / tip[0][1]), Real("1e-60")) << d.describe();
+    }
+  }
+}
+
 }  // namespace
 }  // namespace reference
