@@ -10,6 +10,7 @@ namespace reference {
 namespace {
 
 constexpr double kOnLine = 1e-6;       // a root this close to an internal-motion line is on it
+constexpr double kOnLineReduced = 1e-20;  // the same for roots of the reduced systems
 constexpr double kSameRoot = 1e-20;    // two polished roots this close are one
 constexpr double kDistinctPair = 1e-8; // a node's two points are at least this far apart
 const Real kNonZero("1e-30");          // |w|, |Df| of a cusp (polished roots reach ~1e-70)
@@ -37,6 +38,39 @@ bool chords_cross(const Vec2<double>& p, const Vec2<double>& q, const Vec2<doubl
   u = (ex * d2y - ey * d2x) / den;
   v = (ex * d1y - ey * d1x) / den;
   return u >= 0.0 && u <= 1.0 && v >= 0.0 && v <= 1.0;
+}
+
+// The point of {G = 0} near x: Newton along ∇G (double; G is exact on the lines too).
+Vec2<double> onto_reduced_curve(const DesignValues<double>& p, Vec2<double> x) {
+  for (int it = 0; it < 20; ++it) {
+    const PointReading<double> r = evaluate_reduced(p, x[0], x[1], 2);
+    const double n = dot(r.grad_g, r.grad_g);
+    if (!(n > 0.0)) break;
+    const double k = r.g / n;
+    x = {x[0] - k * r.grad_g[0], x[1] - k * r.grad_g[1]};
+    if (std::abs(k) * std::sqrt(n) < 1e-15) break;
+  }
+  return x;
+}
+
+// Where H = Df·w_G reverses along {G = 0} between the curve's points a and b (the ends
+// of one segment, H(a)·H(b) < 0): bisection along the chord, each point projected on
+// the curve, on the sign of H·H(a). Near a line, H also vanishes at the line's points
+// where ∂G/∂θ2 = 0, and a cusp can come arbitrarily close to one (two cusps meet on a
+// line when their count changes there): Newton must start at the cusp, not merely on
+// the segment, to converge to it.
+Vec2<double> reduced_reversal(const DesignValues<double>& p, const Vec2<double>& a,
+                              const Vec2<double>& b, const Vec2<double>& ha) {
+  double lo = 0.0, hi = 1.0;
+  for (int it = 0; it < 60 && hi - lo > 1e-16; ++it) {
+    const double mid = 0.5 * (lo + hi);
+    const Vec2<double> x = onto_reduced_curve(p, lerp(a, b, mid));
+    if (dot(evaluate_reduced(p, x[0], x[1], 2).reduced_cusp, ha) > 0.0)
+      lo = mid;
+    else
+      hi = mid;
+  }
+  return onto_reduced_curve(p, lerp(a, b, 0.5 * (lo + hi)));
 }
 
 }  // namespace
@@ -95,8 +129,11 @@ Census take_census(const Design& design, const CensusOptions& o) {
   c.internal_motion = internal_motion_lines(P);
   std::vector<double> lines;
   for (const Real& l : c.internal_motion) lines.push_back(double(l));
+  c.factored = !lines.empty() && has_factored_determinant(P);
+  const bool factored = c.factored;
+  const double on_line_tolerance = factored ? kOnLineReduced : kOnLine;
 
-  const SingularCurves s = trace_singular_curves(p, o.grid);
+  const SingularCurves s = trace_singular_curves(p, o.grid, factored);
   const double h = s.step;
   auto near_line = [&](const Vec2<double>& x, double tol) {
     for (const double l : lines)
@@ -105,38 +142,48 @@ Census take_census(const Design& design, const CensusOptions& o) {
   };
   auto on_line = [&](const JointPoint& x) {
     for (const Real& l : c.internal_motion)
-      if (angle_distance(x[1], l) < kOnLine) return true;
+      if (angle_distance(x[1], l) < on_line_tolerance) return true;
     return false;
   };
 
   std::vector<PointReading<double>> at(s.points.size());
   for (std::size_t i = 0; i < s.points.size(); ++i)
-    at[i] = evaluate(p, s.points[i][0], s.points[i][1], 2);
-  // Segments near an internal-motion line are left out: on the line Df·w ≡ 0 and its
-  // image is a single point.
+    at[i] = factored ? evaluate_reduced(p, s.points[i][0], s.points[i][1], 2)
+                    : evaluate(p, s.points[i][0], s.points[i][1], 2);
+  // The image tangent along the curves: Df·w on S, Df·w_G on {G = 0}.
+  auto tangent = [factored](const PointReading<double>& r) -> const Vec2<double>& {
+    return factored ? r.reduced_cusp : r.cusp;
+  };
+  // Without the factorisation, segments of S near an internal-motion line are left out:
+  // on the line Df·w ≡ 0 and its image is a single point. {G = 0} holds no line.
   std::vector<std::array<int, 2>> segments;
   for (const auto& seg : s.segments)
-    if (!near_line(s.points[seg[0]], 3 * h) && !near_line(s.points[seg[1]], 3 * h))
+    if (factored || (!near_line(s.points[seg[0]], 3 * h) && !near_line(s.points[seg[1]], 3 * h)))
       segments.push_back(seg);
 
   NewtonOptions newton;
   newton.max_travel = std::max(4 * h, 0.05);
 
-  // --- cusps: reversals of the image tangent Df·w along S ---
+  // --- cusps: reversals of the image tangent Df·w (Df·w_G) along S ({G = 0}) ---
   for (const auto& seg : segments) {
-    const Vec2<double>& Fa = at[seg[0]].cusp;
-    const Vec2<double>& Fb = at[seg[1]].cusp;
+    const Vec2<double>& Fa = tangent(at[seg[0]]);
+    const Vec2<double>& Fb = tangent(at[seg[1]]);
     if (dot(Fa, Fb) >= 0.0) continue;
     ++c.cusp_candidates;
     const double ga = dot(Fa, Fa), gb = dot(Fb, Fa);
-    const Vec2<double> start = lerp(s.points[seg[0]], s.points[seg[1]], ga / (ga - gb));
-    const auto root = newton_cusp(P, {Real(start[0]), Real(start[1])}, newton);
+    const Vec2<double> start =
+        factored ? reduced_reversal(p, s.points[seg[0]], s.points[seg[1]], Fa)
+                 : lerp(s.points[seg[0]], s.points[seg[1]], ga / (ga - gb));
+    const JointPoint x0 = {Real(start[0]), Real(start[1])};
+    const auto root = factored ? newton_reduced_cusp(P, x0, newton) : newton_cusp(P, x0, newton);
     if (!root) {
       ++c.unresolved_cusp_candidates;
       continue;
     }
-    const PointReading<Real> r = evaluate(P, (*root)[0], (*root)[1], 2);
-    const Real wn = std::max(abs(r.w[0]), abs(r.w[1]));
+    const PointReading<Real> r = factored ? evaluate_reduced(P, (*root)[0], (*root)[1], 2)
+                                         : evaluate(P, (*root)[0], (*root)[1], 2);
+    const Vec2<Real>& rw = factored ? r.w_g : r.w;
+    const Real wn = std::max(abs(rw[0]), abs(rw[1]));
     Real dfn = 0;
     for (const auto& row : r.df)
       for (const Real& e : row) dfn = std::max(dfn, Real(abs(e)));
@@ -145,7 +192,12 @@ Census take_census(const Design& design, const CensusOptions& o) {
       continue;
     }
     const JointPoint t = reduced((*root)[0], (*root)[1]);
-    if (on_line(t) || !o.joints.contains(t)) continue;
+    if (on_line(t)) {
+      // Reduced: a reversal of H along {G = 0} is a cusp; Newton slid onto a line's root.
+      if (factored) ++c.unresolved_cusp_candidates;
+      continue;
+    }
+    if (!o.joints.contains(t)) continue;
     bool seen = false;
     for (const CuspRoot& k : c.cusps) seen = seen || distance(k.theta, t) < kSameRoot;
     if (!seen) c.cusps.push_back({t, r.f});
@@ -200,8 +252,9 @@ Census take_census(const Design& design, const CensusOptions& o) {
           if (ci != bi || cj != bj) continue;  // counted in the bucket of the crossing
           ++c.node_candidates;
           const Vec2<double> x1 = lerp(a1, b1, u), x2 = lerp(a2, b2, v);
-          const auto root = newton_node(P, {Real(x1[0]), Real(x1[1]), Real(x2[0]), Real(x2[1])},
-                                        newton);
+          const JointPair x0 = {Real(x1[0]), Real(x1[1]), Real(x2[0]), Real(x2[1])};
+          const auto root =
+              factored ? newton_reduced_node(P, x0, newton) : newton_node(P, x0, newton);
           if (!root) {
             if (torus_distance(x1, x2) < 8 * h)
               ++c.diagonal_candidates;

@@ -10,6 +10,15 @@
 //     polished by MPFR Newton on system (3) and kept when its two points are distinct;
 //  4. internal motion (the tip on joint axis 2: a whole line θ3 = const maps to one
 //     point) is found from the joint-2 frame and its lines are left out, as in the paper.
+//     When r3 = β3 = 0 (the generic way to have internal motion) det Df = p_x·G with the
+//     lines {p_x = 0} as a factor, and steps 1–3 run on {G = 0} instead of S: the curves
+//     (with the lines taken out exactly, not by a margin), the reversals of Df·w_G along
+//     them (Df·w = p_x·Df·w_G on G = 0: w_G does not reverse where a curve crosses a
+//     line), the reduced cusp and node systems (newton.hpp). Only the polished roots ON
+//     a line (closer than 1e-20; those are the lines' own points, polished to ~1e-70)
+//     are left out, so cusps and nodes arbitrarily close to a line are counted. Lines
+//     of any other design (r3 or β3 ≠ 0, non-generic) keep the old treatment: segments
+//     of S within 3 grid steps of a line, and roots within 1e-6 of one, are left out.
 // Roots are deduplicated on the torus and restricted to J (both points, for a node).
 #pragma once
 
@@ -43,11 +52,13 @@ struct NodeRoot {
 
 struct Census {
   std::vector<Real> internal_motion;  // θ3 of the lines, in [−π, π)
+  bool factored = false;              // internal motion with det = p_x·G: {G = 0} traced
   std::vector<CuspRoot> cusps;        // sorted by θ2, then θ3
   std::vector<NodeRoot> nodes;        // sorted by the first point
-  int cusp_candidates = 0;            // segments where Df·w reverses
-  int critical_points = 0;            // candidates that polished to w = 0 or Df = 0
-  int unresolved_cusp_candidates = 0; // Newton did not converge near the candidate
+  int cusp_candidates = 0;            // segments where Df·w (Df·w_G) reverses
+  int critical_points = 0;            // candidates that polished to w (w_G) = 0 or Df = 0
+  int unresolved_cusp_candidates = 0; // Newton did not converge near the candidate (or,
+                                      // factored, converged onto a line)
   int node_candidates = 0;            // chord crossings
   int diagonal_candidates = 0;        // polished to (or towards) a = b: no node
   int unresolved_node_candidates = 0;

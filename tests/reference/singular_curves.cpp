@@ -9,20 +9,25 @@
 namespace reference {
 namespace {
 
-double det_at(const DesignValues<double>& p, double t2, double t3) {
-  return evaluate(p, t2, t3, 1).det;
-}
+// The function whose zero set is traced: det Df, or the reduced determinant G.
+struct CurveFunction {
+  const DesignValues<double>& p;
+  bool reduced;
+  double operator()(double t2, double t3) const {
+    return reduced ? evaluate_reduced(p, t2, t3, 1).g : evaluate(p, t2, t3, 1).det;
+  }
+};
 
 // The root of det on the segment a + s·(b − a), s ∈ [0, 1], with det(a), det(b) of
 // opposite signs (Illinois variant of regula falsi, then bisection safeguard).
-Vec2<double> edge_root(const DesignValues<double>& p, Vec2<double> a, Vec2<double> b,
+Vec2<double> edge_root(const CurveFunction& det_at, Vec2<double> a, Vec2<double> b,
                        double da, double db) {
   double s0 = 0.0, s1 = 1.0, v0 = da, v1 = db;
   int side = 0;
   for (int it = 0; it < 100 && s1 - s0 > 1e-15; ++it) {
     double s = (s0 * v1 - s1 * v0) / (v1 - v0);
     if (!(s > s0 && s < s1)) s = 0.5 * (s0 + s1);
-    const double v = det_at(p, a[0] + s * (b[0] - a[0]), a[1] + s * (b[1] - a[1]));
+    const double v = det_at(a[0] + s * (b[0] - a[0]), a[1] + s * (b[1] - a[1]));
     if (v == 0.0) { s0 = s1 = s; break; }
     if ((v > 0) == (v0 > 0)) {
       s0 = s, v0 = v;
@@ -49,7 +54,8 @@ double torus_distance(const Vec2<double>& a, const Vec2<double>& b) {
   return std::max(std::abs(d[0]), std::abs(d[1]));
 }
 
-SingularCurves trace_singular_curves(const DesignValues<double>& p, int n) {
+SingularCurves trace_singular_curves(const DesignValues<double>& p, int n, bool reduced) {
+  const CurveFunction det_at{p, reduced};
   SingularCurves out;
   out.grid = n;
   out.step = 2.0 * std::numbers::pi / n;
@@ -60,7 +66,7 @@ SingularCurves trace_singular_curves(const DesignValues<double>& p, int n) {
   std::vector<double> v(static_cast<std::size_t>(n) * n);
   auto at = [&](int i, int j) -> double& { return v[static_cast<std::size_t>(wrap(i)) * n + wrap(j)]; };
   for (int i = 0; i < n; ++i)
-    for (int j = 0; j < n; ++j) at(i, j) = det_at(p, angle(i), angle(j));
+    for (int j = 0; j < n; ++j) at(i, j) = det_at(angle(i), angle(j));
   auto positive = [&](int i, int j) { return at(i, j) >= 0.0; };
 
   // Edge (i, j)→(i+1, j) is 2·(i·n + j), edge (i, j)→(i, j+1) is 2·(i·n + j) + 1.
@@ -70,7 +76,7 @@ SingularCurves trace_singular_curves(const DesignValues<double>& p, int n) {
     if (edge_point[id] >= 0) return edge_point[id];
     const int i2 = vertical ? i : i + 1, j2 = vertical ? j + 1 : j;
     if (positive(i, j) == positive(i2, j2)) return -1;
-    const Vec2<double> q = edge_root(p, {angle(i), angle(j)}, {angle(i2), angle(j2)}, at(i, j),
+    const Vec2<double> q = edge_root(det_at, {angle(i), angle(j)}, {angle(i2), angle(j2)}, at(i, j),
                                      at(i2, j2));
     edge_point[id] = static_cast<int>(out.points.size());
     out.points.push_back({reduce_angle(q[0]), reduce_angle(q[1])});
@@ -93,7 +99,7 @@ SingularCurves trace_singular_curves(const DesignValues<double>& p, int n) {
         continue;
       }
       // Saddle cell: the sign at the centre decides which corners are joined.
-      const double centre = det_at(p, angle(i) + 0.5 * h, angle(j) + 0.5 * h);
+      const double centre = det_at(angle(i) + 0.5 * h, angle(j) + 0.5 * h);
       if ((centre >= 0.0) == s00) {
         out.segments.push_back({e[0], e[1]});  // cuts off corner (i+1, j)
         out.segments.push_back({e[2], e[3]});  // cuts off corner (i, j+1)

@@ -4,6 +4,9 @@
 // joins its points into segments. The segments follow S in order; their ends lie on S
 // to double precision, which is all the oracle's detection needs (every reported root
 // is then polished in MPFR).
+//
+// With `reduced` (only for r3 = β3 = 0, point_reading.hpp) the curves traced are
+// {G = 0}, G = det Df / p_x: S without its internal-motion lines {p_x = 0}.
 #pragma once
 
 #include <array>
@@ -21,7 +24,8 @@ struct SingularCurves {
   std::vector<std::array<int, 2>> segments;  // pairs of indices into `points`
 };
 
-SingularCurves trace_singular_curves(const DesignValues<double>& p, int grid);
+SingularCurves trace_singular_curves(const DesignValues<double>& p, int grid,
+                                     bool reduced = false);
 
 /// b − a on the torus, each coordinate in [−π, π).
 Vec2<double> torus_difference(const Vec2<double>& a, const Vec2<double>& b);
