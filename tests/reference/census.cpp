@@ -95,6 +95,34 @@ std::vector<Real> internal_motion_lines(const DesignValues<Real>& p) {
   constexpr int kSamples = 4096;
   const double h = 2.0 * std::numbers::pi / kSamples;
   std::vector<Real> lines;
+  auto add_line = [&](const Real& x) {
+    const auto q = joint2_tip(p, x);
+    if (abs(q[0][0]) < Real("1e-40") && abs(q[1][0]) < Real("1e-40")) {
+      const Real r = reduce_angle(x);
+      bool seen = false;
+      for (const Real& l : lines) seen = seen || angle_distance(l, r) < Real("1e-30");
+      if (!seen) lines.push_back(r);
+    }
+  };
+  // A line where p_x touches 0 without changing sign (d3 = d4 for r3 = β3 = 0: the two
+  // lines ±arccos(−d3/d4) meet at θ3 = π): at a sampled local minimum of |p_x|, the
+  // zero of p_x′ bracketed by the neighbouring samples, by bisection in MPFR.
+  std::vector<double> px(kSamples);
+  for (int i = 0; i < kSamples; ++i) px[i] = std::abs(joint2_tip(pd, -std::numbers::pi + h * i)[0][0]);
+  for (int i = 0; i < kSamples; ++i) {
+    const double before = px[(i + kSamples - 1) % kSamples], after = px[(i + 1) % kSamples];
+    if (!(px[i] <= before && px[i] <= after)) continue;
+    Real a = -pi() + h * (i - 1), b = -pi() + h * (i + 1);
+    const Vec2<Real> ta = joint2_tip(p, a)[0], tb = joint2_tip(p, b)[0];
+    if ((ta[0] > 0) != (tb[0] > 0)) continue;  // a sign change: found below
+    const bool a_rising = ta[1] > 0;
+    if (a_rising == (tb[1] > 0)) continue;
+    for (int it = 0; it < 300; ++it) {
+      const Real m = (a + b) / 2;
+      ((joint2_tip(p, m)[0][1] > 0) == a_rising ? a : b) = m;
+    }
+    add_line((a + b) / 2);
+  }
   double prev = joint2_tip(pd, -std::numbers::pi)[0][0];
   for (int i = 1; i <= kSamples; ++i) {
     const double t = -std::numbers::pi + h * i;
@@ -108,13 +136,7 @@ std::vector<Real> internal_motion_lines(const DesignValues<Real>& p) {
         x -= step;
         if (abs(step) < Real("1e-60")) break;
       }
-      const auto q = joint2_tip(p, x);
-      if (abs(q[0][0]) < Real("1e-40") && abs(q[1][0]) < Real("1e-40")) {
-        const Real r = reduce_angle(x);
-        bool seen = false;
-        for (const Real& l : lines) seen = seen || angle_distance(l, r) < Real("1e-30");
-        if (!seen) lines.push_back(r);
-      }
+      add_line(x);
     }
     prev = cur;
   }

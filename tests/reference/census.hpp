@@ -66,7 +66,8 @@ struct Census {
 
 Census take_census(const Design& design, const CensusOptions& options = {});
 
-/// θ3 of the internal-motion lines: p_x(θ3) = p_y(θ3) = 0 in the joint-2 frame.
+/// θ3 of the internal-motion lines: p_x(θ3) = p_y(θ3) = 0 in the joint-2 frame (where
+/// p_x changes sign, and where it touches 0, as at d3 = d4 for r3 = β3 = 0).
 std::vector<Real> internal_motion_lines(const DesignValues<Real>& p);
 
 /// The cusp and node of the oracle nearest (torus max-norm) to a given point or pair.

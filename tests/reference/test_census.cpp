@@ -347,6 +347,24 @@ TEST(CensusNearLines, AgreesWithABruteForceSearchNearLines) {
   }
 }
 
+TEST(CensusNearLines, ATangentialLineAtDThreeEqualsDFourIsFoundAndLeavesTheCuspsAlone) {
+  // d3 = d4: p_x = d3·(1 + cos θ3) touches 0 at θ3 = π without changing sign (the two
+  // lines ±arccos(−d3/d4) have met). The census must see that line (and trace {G = 0});
+  // its cusps are those of its neighbours d4 = d3 ± 1e-9, with and without lines.
+  const Census at = take_census(family("0.3", "0.3"), torus());
+  ASSERT_EQ(at.internal_motion.size(), 1u);
+  EXPECT_LT(abs(abs(at.internal_motion[0]) - pi()), Real("1e-50"));
+  EXPECT_TRUE(at.factored);
+  EXPECT_EQ(at.unresolved_cusp_candidates, 0);
+  ASSERT_EQ(at.cusps.size(), 4u);
+  for (const auto& [d4, lines] : {std::pair<const char*, std::size_t>{"0.299999999", 0}, {"0.300000001", 2}}) {
+    const Census near = take_census(family("0.3", d4), torus());
+    EXPECT_EQ(near.internal_motion.size(), lines) << d4;
+    ASSERT_EQ(near.cusps.size(), 4u) << d4;
+    for (int k = 0; k < 4; ++k) EXPECT_LT(distance(near.cusps[k].theta, at.cusps[k].theta), 1e-7) << d4;
+  }
+}
+
 TEST(CensusNearLines, NodesNearALineAreFoundAndTheLinesOwnCrossingsAreNot) {
   // d3 = 0.7, d4 = 1.35: 2 cusps 0.003 from a line and 2 nodes. The curves {G = 0}
   // cross the lines, and every crossing maps to the line's single image point, where the
