@@ -1,6 +1,6 @@
 # thom against the independent oracle (tests/reference): the model's polynomials, and the
 # soundness of every certified box on the paper's cases, on non-orthogonal designs and on
-# the parameter box of case c.
+# the parameter box of case c, and on parameter boxes with internal motion.
 add_library(thom_solver_checks STATIC thom_oracle.cpp soundness_checks.cpp)
 target_link_libraries(thom_solver_checks PUBLIC thom_core thom_reference GTest::gtest)
 
@@ -9,3 +9,4 @@ thom_add_gtest(test_solver_paper_cases SOURCES test_paper_cases.cpp LIBS thom_so
 thom_add_gtest(test_solver_non_orthogonal SOURCES test_non_orthogonal.cpp LIBS thom_solver_checks)
 thom_add_gtest(test_solver_parameter_box SOURCES test_parameter_box.cpp LIBS thom_solver_checks)
 thom_add_gtest(test_solver_continuation SOURCES test_continuation.cpp LIBS thom_solver_checks)
+thom_add_gtest(test_solver_internal_motion SOURCES test_internal_motion_cells.cpp LIBS thom_solver_checks)
