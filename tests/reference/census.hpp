@@ -20,6 +20,12 @@
 //     of any other design (r3 or β3 ≠ 0, non-generic) keep the old treatment: segments
 //     of S within 3 grid steps of a line, and roots within 1e-6 of one, are left out.
 // Roots are deduplicated on the torus and restricted to J (both points, for a node).
+// Limits: a reversal is seen per segment, so two cusps on one segment (closer than a
+// grid step along the curve) cancel; near a line they are found down to ~1e-11 from it
+// when a grid line parts them (the pairs that meet on a line do so at θ2 ∈ {0, π},
+// grid lines for even grids). At d3 = ±d4 exactly (a line where p_x only touches 0) the
+// curves' images are tangent at the line's image and those chord crossings stay
+// unresolved node candidates (counted as such); the cusps are unaffected.
 #pragma once
 
 #include <string>
