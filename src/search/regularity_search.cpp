@@ -46,13 +46,15 @@ std::optional<std::array<int, 2>> interval_parameters(const Parameters& p) {
   std::array<int, 2> q{-1, -1};
   int n = 0;
   for (int i = 0; i < static_cast<int>(Parameters::kNames.size()); ++i) {
-    if (lo(p[i]) == hi(p[i])) continue;
+    if (!wide_parameter(p[i])) continue;
     if (n == 2) return std::nullopt;
     q[n++] = i;
   }
   if (n == 0) return std::nullopt;
   return q;
 }
+
+bool wide_parameter(const Interval& x) { return width(x) > kThinParameter * std::max(1.0, mag(x)); }
 
 RegularityProblem::RegularityProblem(const CuspSystem& cell_system, const Parameters& cell,
                                      std::array<int, 2> swept, double precision)

@@ -33,8 +33,15 @@ namespace thom {
 /// θ covers the whole circle (the continuation argument needs J without border).
 bool covers_circle(const Interval& theta);
 
-/// The parameters of a box that are intervals, when there are one or two of them
-/// (q2 = −1 when one); nothing for a point or for more than two.
+/// A parameter interval at most this wide (relative) is a decimal's enclosure or a
+/// tolerance far below any search precision: it stays an interval coefficient, as for
+/// a point manipulator, and is not a coordinate of the boxes (the proofs hold for
+/// every value of it all the same).
+constexpr double kThinParameter = 1e-9;
+bool wide_parameter(const Interval& x);
+
+/// The parameters of a box wider than kThinParameter, when there are one or two of them
+/// (q2 = −1 when one); nothing for a (nearly) point box or for more than two.
 std::optional<std::array<int, 2>> interval_parameters(const Parameters& p);
 
 class RegularityProblem {

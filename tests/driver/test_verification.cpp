@@ -107,7 +107,9 @@ TEST(VerificationDesigns, InsideTheCellExactAndDeterministic) {
   for (std::size_t k = 0; k < a.size(); ++k)
     for (int p = 0; p < 7; ++p) {
       EXPECT_EQ(bits(lo(a[k][p])), bits(lo(b[k][p])));
-      if (k < 3) EXPECT_EQ(bits(lo(a[k][p])), bits(lo(first[k][p])));
+      if (k < 3) {
+        EXPECT_EQ(bits(lo(a[k][p])), bits(lo(first[k][p])));
+      }
     }
   // Another cell, other designs.
   Parameters next = cell;

@@ -10,3 +10,4 @@ thom_add_gtest(test_solver_non_orthogonal SOURCES test_non_orthogonal.cpp LIBS t
 thom_add_gtest(test_solver_parameter_box SOURCES test_parameter_box.cpp LIBS thom_solver_checks)
 thom_add_gtest(test_solver_continuation SOURCES test_continuation.cpp LIBS thom_solver_checks)
 thom_add_gtest(test_solver_internal_motion SOURCES test_internal_motion_cells.cpp LIBS thom_solver_checks)
+thom_add_gtest(test_solver_line_roots SOURCES test_line_roots.cpp LIBS thom_solver_checks)

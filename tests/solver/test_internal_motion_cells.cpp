@@ -125,7 +125,9 @@ std::string draw(std::mt19937_64& rng, double lo, double hi) {
 
 enum class Source { SweepCell, SingleCase };
 
-void check_cell(const Cell& c, Source source) {
+enum class Expect { AnyVerdict, Proved };
+
+void check_cell(const Cell& c, Source source, Expect expect = Expect::AnyVerdict) {
   const thom::Parameters box = source == Source::SweepCell ? sweep_cell_box(c) : single_case_box(c);
   const std::string label =
       std::string(source == Source::SweepCell ? "sweep cell " : "single case ") + c.name;
@@ -161,8 +163,13 @@ void check_cell(const Cell& c, Source source) {
             << " cusps, " << r.cusp_undecided.size() << " undecided"
             << (r.cusps_at_centre ? " (by continuation)" : "") << "; oracle (corners | centre | interior):"
             << counts.str() << "; " << seconds << " s" << std::endl;
-  // TODO(internal motion): once thom proves such cells, require here that at least one
-  // of the six is proved (a proof with internal motion must not be vacuous).
+  if (expect == Expect::Proved) {
+    // A proof with internal motion must not be vacuous: the lines are in the box.
+    EXPECT_TRUE(r.cusps_proved()) << label << ": " << r.cusp_undecided.size() << " boxes undecided";
+    const reference::Census centre = reference::take_census(design(middle(c.d3_lo, c.d3_hi), middle(c.d4_lo, c.d4_hi)),
+                                                            torus_census());
+    EXPECT_EQ(centre.internal_motion.size(), 2u) << label;
+  }
   if (!r.cusps_proved()) return;  // not proved: acceptable
   for (std::size_t i = 0; i < points.size(); ++i)
     EXPECT_EQ(oracle[i], r.cusps.size())
@@ -181,6 +188,26 @@ TEST_P(InternalMotionCell, SingleCaseWithIntervalParametersIsNotProvedOrHasTheOr
 }
 
 INSTANTIATE_TEST_SUITE_P(ChartR2Half, InternalMotionCell, ::testing::ValuesIn(kCells),
+                         [](const auto& info) { return info.param.name; });
+
+// Cells where every robot has internal motion and no count changes: they must be proved
+// (2 cusps, and 0 cusps), with the oracle's count everywhere.
+const Cell kProvedCells[] = {
+    {"d3_1_0_1_1_d4_2_0_2_1", "1.0", "1.1", "2.0", "2.1"},
+    {"d3_0_3_0_4_d4_1_5_1_6", "0.3", "0.4", "1.5", "1.6"},
+};
+
+class ProvedInternalMotionCell : public ::testing::TestWithParam<Cell> {};
+
+TEST_P(ProvedInternalMotionCell, SweepCellIsProvedWithTheOraclesCountEverywhere) {
+  check_cell(GetParam(), Source::SweepCell, Expect::Proved);
+}
+
+TEST_P(ProvedInternalMotionCell, SingleCaseIsProvedWithTheOraclesCountEverywhere) {
+  check_cell(GetParam(), Source::SingleCase, Expect::Proved);
+}
+
+INSTANTIATE_TEST_SUITE_P(ChartR2Half, ProvedInternalMotionCell, ::testing::ValuesIn(kProvedCells),
                          [](const auto& info) { return info.param.name; });
 
 TEST(InternalMotionPoint, TwoCuspsNearALineAreProvedInBoxesHoldingTheOraclesCuspsOffTheLines) {
