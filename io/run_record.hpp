@@ -45,7 +45,7 @@ struct CellState {
   CaseCollector collected;  // raw item results (kept in checkpoints until complete)
   CaseReport report;        // valid when complete
   InternalMotion internal_motion;
-  std::vector<Box<2>> singular_set;  // joint boxes covering {σ = 0} ∪ bands, if asked
+  std::vector<Box<2>> singular_set;  // joint boxes covering {det Df = 0} (lines included), if asked
   double seconds = 0.0;     // summed over its items
   CellRole role = CellRole::Sweep;
   std::int32_t verifies = -1;  // Verification: index of the proved cell it checks

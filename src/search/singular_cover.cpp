@@ -6,19 +6,19 @@
 
 namespace thom {
 
-SingularCover::SingularCover(const MapReadings& map, int depth)
+SingularCover::SingularCover(const MapReadings& map, int depth, bool whole_singular_set)
     : leaf_size_(6.283185307179586 / std::ldexp(1.0, depth)) {
   UpwardRounding up;
   const Interval side(-hi(pi_interval()), hi(pi_interval()));
-  root_ = build(map, Box<2>(side, side), 0, depth);
+  root_ = build(map, Box<2>(side, side), 0, depth, whole_singular_set);
 }
 
-// Returns the node index, or −1 when σ cannot vanish on the cell.
-int SingularCover::build(const MapReadings& map, const Box<2>& cell, int level, int depth) {
+// Returns the node index, or −1 when σ (with `whole`: det Df) cannot vanish on the cell.
+int SingularCover::build(const MapReadings& map, const Box<2>& cell, int level, int depth, bool whole) {
   Interval sigma;
   IVector<2> f;
   map.sigma_and_image(cell, sigma, f);
-  if (!contains_zero(sigma)) return -1;
+  if (!contains_zero(sigma) && !(whole && map.may_meet_line(cell))) return -1;
   const int me = static_cast<int>(nodes_.size());
   nodes_.push_back({cell, f, -1});
   if (level == depth) return me;
@@ -28,7 +28,7 @@ int SingularCover::build(const MapReadings& map, const Box<2>& cell, int level, 
   int kids[4];
   bool any = false;
   for (int i = 0; i < 4; ++i) {
-    kids[i] = build(map, Box<2>(h0[i / 2], h1[i % 2]), level + 1, depth);
+    kids[i] = build(map, Box<2>(h0[i / 2], h1[i % 2]), level + 1, depth, whole);
     any = any || kids[i] >= 0;
   }
   if (!any) {  // σ ∌ 0 on every child: the cell holds no singular point after all
@@ -100,7 +100,7 @@ std::vector<Box<2>> SingularCover::leaf_images() const {
 std::vector<Box<2>> singular_set_boxes(const MapReadings& map, double precision) {
   int depth = 0;
   while (depth < 14 && 6.283185307179586 / std::ldexp(1.0, depth) > precision) ++depth;
-  return SingularCover(map, depth).leaves();
+  return SingularCover(map, depth, true).leaves();
 }
 
 }  // namespace thom

@@ -17,8 +17,10 @@ namespace thom {
 
 class SingularCover {
  public:
-  /// Leaves of side 2π / 2^depth.
-  SingularCover(const MapReadings& map, int depth);
+  /// Leaves of side 2π / 2^depth. With `whole_singular_set` the cover is of
+  /// {det Df = 0}, internal-motion lines included (the output's /singular_set); without,
+  /// of {σ = 0} only (the node searches: nodes lie on σ = 0).
+  SingularCover(const MapReadings& map, int depth, bool whole_singular_set = false);
 
   struct Query {
     bool touches = false;  // some kept cell meets the box
@@ -39,7 +41,7 @@ class SingularCover {
     Box<2> image;  // hull of the images of the kept leaves below
     int child = -1;  // index of the first of 4 children, -1 for a leaf
   };
-  int build(const MapReadings& map, const Box<2>& cell, int level, int depth);
+  int build(const MapReadings& map, const Box<2>& cell, int level, int depth, bool whole);
   void collect(int node, const Box<2>& box, double min_size, Query& q) const;
 
   std::vector<Node> nodes_;
@@ -48,7 +50,7 @@ class SingularCover {
 };
 
 /// Boxes of side at most `precision` (at least 2π/2^14) covering the singular set of
-/// the torus: outside them σ ≠ 0 is proved. The output's /singular_set.
+/// the torus: outside them det Df ≠ 0 is proved. The output's /singular_set.
 std::vector<Box<2>> singular_set_boxes(const MapReadings& map, double precision);
 
 }  // namespace thom

@@ -6,6 +6,7 @@ MapReadings::MapReadings(const KinematicMap& map)
     : all_({map.f(0), map.f(1), map.df(0, 0), map.df(0, 1), map.df(1, 0), map.df(1, 1),
             map.sigma(), map.dsigma(0), map.dsigma(1)}),
       cheap_({map.sigma(), map.f(0), map.f(1), map.df(0, 0), map.df(0, 1), map.df(1, 0), map.df(1, 1)}),
+      axis_offset_({map.det_factors() ? map.axis2_offset(0) : TrigPoly()}),
       sigma_is_det_(!map.det_factors()) {}
 
 // det Df as the product of the enclosures of Df: often much tighter than the expanded
@@ -33,6 +34,13 @@ void MapReadings::sigma_and_image(const Box<2>& theta, Interval& sigma, IVector<
   sigma = narrowed_sigma(cheap_.value(0, h), cheap_.value(3, h), cheap_.value(4, h), cheap_.value(5, h),
                          cheap_.value(6, h));
   f = IVector<2>(cheap_.value(1, h), cheap_.value(2, h));
+}
+
+bool MapReadings::may_meet_line(const Box<2>& theta) const {
+  if (sigma_is_det_) return false;
+  thread_local Harmonics h;
+  evaluate_harmonics(axis_offset_.waves(), theta(0), theta(1), h);
+  return contains_zero(axis_offset_.value(0, h));
 }
 
 }  // namespace thom

@@ -21,11 +21,14 @@ class MapReadings {
   Reading read(const Box<2>& theta) const;
   /// Only σ and f (the cheap pruning tests of the node search).
   void sigma_and_image(const Box<2>& theta, Interval& sigma, IVector<2>& f) const;
+  /// θ may meet an internal-motion line, where det Df = p_x·σ vanishes and σ need not.
+  bool may_meet_line(const Box<2>& theta) const;
 
  private:
   enum Poly { kRho2, kZ, kDf11, kDf12, kDf21, kDf22, kSigma, kDs2, kDs3 };
   TrigBundle all_;
   TrigBundle cheap_;  // σ, ρ², z, Df
+  TrigBundle axis_offset_;  // p_x, when det Df = p_x·σ
   bool sigma_is_det_;  // σ = det Df (else σ = G, det Df = p_x·G)
   Interval narrowed_sigma(const Interval& sigma, const Interval& a, const Interval& b, const Interval& c,
                           const Interval& d) const;

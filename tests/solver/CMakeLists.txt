@@ -11,3 +11,4 @@ thom_add_gtest(test_solver_parameter_box SOURCES test_parameter_box.cpp LIBS tho
 thom_add_gtest(test_solver_continuation SOURCES test_continuation.cpp LIBS thom_solver_checks)
 thom_add_gtest(test_solver_internal_motion SOURCES test_internal_motion_cells.cpp LIBS thom_solver_checks)
 thom_add_gtest(test_solver_line_roots SOURCES test_line_roots.cpp LIBS thom_solver_checks)
+thom_add_gtest(test_solver_singular_set SOURCES test_singular_set.cpp LIBS thom_solver_checks)
