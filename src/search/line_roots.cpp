@@ -1,6 +1,7 @@
 #include "search/line_roots.hpp"
 
 #include "arith/constants.hpp"
+#include "search/joint_domain.hpp"
 #include "systems/ball_system.hpp"
 
 namespace thom {
@@ -40,6 +41,10 @@ CuspSystem::Reading at(const CuspSystem& sys, const Interval& t2, const Interval
 bool off_lines(const CuspSystem& sys, const Interval& theta3) {
   if (!sys.det_factors()) return true;
   return !contains_zero(at(sys, Interval(0.0), theta3).px);
+}
+
+bool may_share_a_line(const CuspSystem& sys, const Box<2>& a, const Box<2>& b) {
+  return !off_lines(sys, a(1)) && !off_lines(sys, b(1)) && locate_mod_2pi(a(1), b(1)) != Where::Outside;
 }
 
 std::optional<Interval> line_in(const CuspSystem& sys, const Interval& theta3) {

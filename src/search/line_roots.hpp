@@ -7,8 +7,11 @@
 //    crosses the line twice) have one image, the line's single workspace point.
 // Each proof below shows, for every parameter of the box, a root of that kind inside a
 // box where the system's root is unique — so the unique root is that one: on the line.
-// Every root is then either proved off the lines (p_x ≠ 0 on its box), proved on one,
-// or reported (Undecided::InternalMotion).
+// A cusp root is then proved off the lines (p_x ≠ 0 on its box), proved on one, or
+// reported (Undecided::InternalMotion); a pair root is a node unless its two points may
+// lie on one line, and then it is proved so or reported. (A node may have one point on
+// a line, where the line crosses {σ = 0}: its points are distinct singular points with
+// one image; only the pairs inside one line are degenerate.)
 #pragma once
 
 #include <optional>
@@ -20,6 +23,10 @@ namespace thom {
 
 /// p_x ≠ 0 on θ3 for every parameter (always true when det Df does not factor).
 bool off_lines(const CuspSystem& sys, const Interval& theta3);
+
+/// The points of a and b may lie on one line: both boxes meet a line, at θ3 values that
+/// may coincide (modulo 2π).
+bool may_share_a_line(const CuspSystem& sys, const Box<2>& a, const Box<2>& b);
 
 /// An enclosure of the single line in θ3 (one zero of p_x there, for every parameter),
 /// proved by interval Newton; nothing when not proved.

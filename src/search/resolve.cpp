@@ -211,8 +211,8 @@ CaseReport CaseCollector::resolve(const CaseAnalysis& analysis) const {
   std::vector<int> cusp_hits(rep.cusps.size(), 0);
   std::vector<NodeRecord> candidates;
   // A certified pair of distinct singular points with one image: a node if both points
-  // are in J, outside the bands and off the internal-motion lines (two points of one
-  // line have one image too: proved so, they are no node; line_roots.hpp).
+  // are in J, outside the bands and not two points of one internal-motion line (those
+  // have one image too, the line's: proved so, they are no node; line_roots.hpp).
   auto consider = [&](Box<2> plus, Box<2> minus, const BallRoot& root, bool by_pair) {
     const Box<4>& proof = root.tight;
     plus = JointDomain::reduce(plus);
@@ -220,7 +220,7 @@ CaseReport CaseCollector::resolve(const CaseAnalysis& analysis) const {
     const Where wp = dom.locate(plus), wm = dom.locate(minus);
     if (wp == Where::Outside || wm == Where::Outside) return;
     const CuspSystem& sys = analysis.cusp_system();
-    if (!off_lines(sys, plus(1)) || !off_lines(sys, minus(1))) {
+    if (may_share_a_line(sys, plus, minus)) {
       if (!(by_pair ? pair_root_on_line(sys, root.unique) : ball_root_on_line(sys, root.unique)))
         (by_pair ? rep.pair_undecided : rep.node_undecided).push_back({proof, Undecided::InternalMotion});
       return;

@@ -290,7 +290,10 @@ Census take_census(const Design& design, const CensusOptions& o) {
             continue;
           }
           if (lex_less(t2, t1)) std::swap(t1, t2);
-          if (on_line(t1) || on_line(t2) || !o.joints.contains(t1) || !o.joints.contains(t2))
+          // Two points of one line share the line's image without being a node; a node
+          // may have one point on a line (where the line crosses the curve).
+          if ((on_line(t1) && on_line(t2) && angle_distance(t1[1], t2[1]) < on_line_tolerance) ||
+              !o.joints.contains(t1) || !o.joints.contains(t2))
             continue;
           bool seen = false;
           for (const NodeRoot& k : c.nodes)

@@ -16,7 +16,8 @@
 //     them (Df·w = p_x·Df·w_G on G = 0: w_G does not reverse where a curve crosses a
 //     line), the reduced cusp and node systems (newton.hpp). Only the polished roots ON
 //     a line (closer than 1e-20; those are the lines' own points, polished to ~1e-70)
-//     are left out, so cusps and nodes arbitrarily close to a line are counted. Lines
+//     are left out — cusps on a line, and node pairs of two points of one line — so
+//     cusps and nodes arbitrarily close to a line are counted. Lines
 //     of any other design (r3 or β3 ≠ 0, non-generic) keep the old treatment: segments
 //     of S within 3 grid steps of a line, and roots within 1e-6 of one, are left out.
 // Roots are deduplicated on the torus and restricted to J (both points, for a node).
