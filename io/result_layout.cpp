@@ -246,7 +246,7 @@ void CellColumns::add(const CellState& c) {
   put_value(status, static_cast<int>(c.status));
   put_value(complete, c.complete ? 1 : 0);
   put_value(searched, c.report.cusps_searched ? (c.report.cusps_at_centre ? 2 : 1) : 0);
-  put_value(searched, c.report.nodes_searched ? 1 : 0);
+  put_value(searched, c.report.nodes_searched ? (c.report.nodes_at_centre ? 2 : 1) : 0);
   put_value(role, static_cast<int>(c.role));
   put_value(verifies, c.verifies);
   put_value(sample, c.sample);
@@ -270,6 +270,7 @@ CellState CellColumns::at(std::size_t i) const {
   c.report.cusps_searched = searched.row(i)[0] != 0;
   c.report.cusps_at_centre = searched.row(i)[0] == 2;
   c.report.nodes_searched = searched.row(i)[1] != 0;
+  c.report.nodes_at_centre = searched.row(i)[1] == 2;
   const int r = role.values[i];
   if (r < 0 || r > 1) throw h5::LayoutError("'/cells/role' holds an unknown role " + std::to_string(r));
   c.role = static_cast<CellRole>(r);
@@ -301,7 +302,7 @@ void CellColumns::write(hid_t f, const std::string& g) const {
   h5::write_attribute(f, g + "/cusp_stats", "columns", kStatsColumns);
   h5::write_attribute(f, g + "/node_stats", "columns", kStatsColumns);
   h5::write_attribute(f, g + "/searched", "columns", "cusps,nodes");
-  h5::write_attribute(f, g + "/searched", "meaning", "0 not searched, 1 searched, 2 cusps by continuation (boxes of the centre)");
+  h5::write_attribute(f, g + "/searched", "meaning", "0 not searched, 1 searched, 2 by continuation (count proved for the cell, boxes of the centre)");
   h5::write_attribute(f, g + "/search_seconds", "columns", "cusps,nodes");
 }
 void CellColumns::read(hid_t f, const std::string& g) {
@@ -457,7 +458,7 @@ std::vector<WorkItem> ItemColumns::all() const {
   std::size_t next_box = 0;
   for (std::size_t i = 0; i < items.rows(); ++i) {
     const std::uint64_t* r = items.row(i);
-    if (r[1] > 0xffffffffu || r[2] > static_cast<std::uint64_t>(SearchKind::Regular) || r[3] > boxes.rows() - next_box)
+    if (r[1] > 0xffffffffu || r[2] > static_cast<std::uint64_t>(kLastSearchKind) || r[3] > boxes.rows() - next_box)
       throw h5::LayoutError("'/checkpoint/items' row " + std::to_string(i) + " is inconsistent");
     WorkItem w;
     w.id = r[0];
@@ -465,7 +466,7 @@ std::vector<WorkItem> ItemColumns::all() const {
     w.kind = static_cast<SearchKind>(r[2]);
     for (std::uint64_t k = 0; k < r[3]; ++k, ++next_box) {
       FlatBox b;
-      std::copy(boxes.row(next_box), boxes.row(next_box) + 8, b.begin());
+      std::copy(boxes.row(next_box), boxes.row(next_box) + 2 * kFlatDims, b.begin());
       w.boxes.push_back(b);
     }
     out.push_back(std::move(w));
@@ -481,7 +482,7 @@ void ItemColumns::write(hid_t f, const std::string& g) const {
 }
 void ItemColumns::read(hid_t f, const std::string& g) {
   items = h5::read_table<std::uint64_t>(f, g + "/items", {4});
-  boxes = h5::read_table<double>(f, g + "/boxes", {4, 2});
+  boxes = h5::read_table<double>(f, g + "/boxes", {kFlatDims, 2});
 }
 
 // ---- raw collector scalars

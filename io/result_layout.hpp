@@ -158,7 +158,7 @@ Balance read_balance(hid_t f, const std::string& group);
 /// Outstanding work items and their boxes (/checkpoint/items, /checkpoint/boxes).
 struct ItemColumns {
   Table<std::uint64_t> items{{4}};  // id, cell, kind, number of boxes
-  Table<double> boxes{{4, 2}};      // 2-D boxes padded with zeros
+  Table<double> boxes{{kFlatDims, 2}};  // smaller boxes padded with zeros
 
   void add(const WorkItem& w);
   std::vector<WorkItem> all() const;

@@ -3,6 +3,7 @@
 #include <signal.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <deque>
@@ -77,6 +78,11 @@ void Master::write(const std::string& status) {
 void Master::maybe_write() {
   const JobConfig& c = job_.config();
   if (now_seconds() - last_write_ >= std::min(c.flush_seconds, c.checkpoint_seconds)) write("running");
+}
+
+void Master::drop_completed_sends() {
+  sends_.erase(std::remove_if(sends_.begin(), sends_.end(), [](boost::mpi::request& r) { return r.test().has_value(); }),
+               sends_.end());
 }
 
 int Master::interrupted(int signal, const std::string& why) {
@@ -203,8 +209,8 @@ int Master::run_distributed() {
     // here for whoever is idle first).
     auto give = [&](int i) {
       const WorkItem item = job_.pop();
-      world_->send(i, protocol::kItem,
-                   protocol::Item{item, job_.cell_params(item.cell), job_.cell_role(item.cell)});
+      sends_.push_back(world_->isend(i, protocol::kItem,
+                                     protocol::Item{item, job_.cell_params(item.cell), job_.cell_role(item.cell)}));
       if (w[i].items.empty()) {
         balance_.ranks[i].idle_seconds += t - w[i].idle_since;
         w[i].item_since = t;
@@ -253,6 +259,7 @@ int Master::run_distributed() {
                                           " on " + w[i].host + ") " + state);
       world_->abort(code);
     }
+    drop_completed_sends();
     maybe_write();
     if (t - last_progress > 0.5) {
       std::uint64_t live = 0;
@@ -267,6 +274,7 @@ int Master::run_distributed() {
     if (w[i].items.empty()) balance_.ranks[i].idle_seconds += t - w[i].idle_since;
     world_->send(i, protocol::kStop);
   }
+  boost::mpi::wait_all(sends_.begin(), sends_.end());
   progress.finish();
   write("complete");
   return 0;

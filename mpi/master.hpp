@@ -4,8 +4,10 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include <boost/mpi/communicator.hpp>
+#include <boost/mpi/request.hpp>
 
 #include "mpi/job_state.hpp"
 
@@ -33,6 +35,12 @@ class Master {
   void maybe_write();
   double elapsed() const;
   int interrupted(int signal, const std::string& why);
+
+  // Items are sent without blocking: a worker takes the next item from its mailbox only
+  // when its current one is done, and a message past MPI's eager limit would hold the
+  // master (and its signal handling) until then. Completed sends are dropped.
+  std::vector<boost::mpi::request> sends_;
+  void drop_completed_sends();
 
   const boost::mpi::communicator* world_;
   int ranks() const { return world_ ? world_->size() : 1; }

@@ -20,7 +20,9 @@ add_library(thom_core STATIC
   search/internal_motion.cpp
   search/joint_domain.cpp
   search/line_roots.cpp
+  search/continuation_branch.cpp
   search/node_search.cpp
+  search/node_regularity.cpp
   search/pair_search.cpp
   search/pair_test.cpp
   search/singular_cover.cpp

@@ -18,6 +18,7 @@ struct Parameters {
   const Interval& operator[](int i) const;
   /// Every parameter is a single double.
   bool is_point() const;
+  std::array<Interval, 7> values() const;
 };
 
 inline Interval& Parameters::operator[](int i) {
@@ -26,6 +27,11 @@ inline Interval& Parameters::operator[](int i) {
 }
 inline const Interval& Parameters::operator[](int i) const {
   return const_cast<Parameters&>(*this)[i];
+}
+inline std::array<Interval, 7> Parameters::values() const {
+  std::array<Interval, 7> v;
+  for (int i = 0; i < 7; ++i) v[i] = (*this)[i];
+  return v;
 }
 inline bool Parameters::is_point() const {
   for (int i = 0; i < 7; ++i)

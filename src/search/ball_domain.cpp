@@ -16,7 +16,8 @@ double BallDomain::max_difference() { return 3.1415926535897936 + kMargin; }
 
 // |x+ − x−|² = 4r and max-norm ≤ δ ⇒ r ≤ δ²/2.
 double BallDomain::max_r() {
-  const double d = kNearPairs + 0.05;
+  static_assert(kCovered > kNearPairs, "the ball and pair searches must overlap");
+  const double d = kCovered;
   return 0.5 * d * d;
 }
 

@@ -15,7 +15,9 @@ struct BallDomain {
   static Box<4> box();
   /// Largest |x+ − x−| component kept: π + margin.
   static double max_difference();
-  /// Largest r: every pair within kNearPairs (max norm) on the torus, with a margin.
+  /// Every pair of the torus within this max-norm distance has a lift in box().
+  static constexpr double kCovered = 0.55;
+  /// Largest r: every pair within kCovered (max norm) on the torus.
   static double max_r();
 };
 

@@ -2,8 +2,15 @@
 
 #include <algorithm>
 #include <chrono>
+#include <stdexcept>
 
 #include "search/ball_domain.hpp"
+#include "search/branch_and_bound.hpp"
+#include "search/cusp_search.hpp"
+#include "search/node_regularity.hpp"
+#include "search/node_search.hpp"
+#include "search/pair_search.hpp"
+#include "search/regularity_search.hpp"
 
 namespace thom {
 
@@ -32,65 +39,79 @@ void split_grid(const Box<N>& b, const std::array<int, N>& parts, std::vector<Fl
 }
 }  // namespace
 
+CaseSystems::CaseSystems(const Parameters& params, int cover_depth)
+    : map(params), cusp(map), ball(map), readings(map), pair(readings), cover(readings, cover_depth) {}
+
 CaseAnalysis::CaseAnalysis(const Parameters& params, const SearchSettings& settings)
-    : map_(params),
-      settings_(settings),
-      cusp_(map_),
-      ball_(map_),
-      readings_(map_),
-      pair_(readings_),
-      cover_(readings_, settings.search_nodes ? settings.cover_depth : 0),  // used by the node search only
-      im_(internal_motion_of(map_, settings)),
+    : settings_(settings),
+      box_(std::make_unique<CaseSystems>(params, settings.search_nodes ? settings.cover_depth : 0)),
+      im_(internal_motion_of(box_->map, settings)),
       domain_(settings.theta2, settings.theta3, im_.set_aside ? im_.bands : std::vector<Interval>{}) {
-  if (!settings.search_cusps || settings.search_nodes || im_.set_aside || !covers_circle(settings.theta2) ||
-      !covers_circle(settings.theta3))
+  if (!settings.search_cusps || im_.set_aside || !covers_circle(settings.theta2) || !covers_circle(settings.theta3))
     return;
   swept_ = interval_parameters(params);
   if (!swept_) return;
   Parameters centre = params;
   for (const int q : *swept_)
     if (q >= 0) centre[q] = Interval(mid(params[q]));
-  centre_map_ = std::make_unique<KinematicMap>(centre);
-  centre_cusp_ = std::make_unique<CuspSystem>(*centre_map_);
+  centre_ = std::make_unique<CaseSystems>(centre, settings.search_nodes ? settings.cover_depth : 0);
   centre_settings_ = settings;
   centre_settings_.cusp_precision = std::min(settings.cusp_precision, kCentrePrecision);
 }
 
 std::vector<WorkItem> CaseAnalysis::initial_items(std::int32_t cell, std::uint64_t& next_id) const {
   std::vector<WorkItem> items;
-  auto add = [&](SearchKind kind, const FlatBox& b) {
-    WorkItem w;
-    w.id = next_id++;
-    w.cell = cell;
-    w.kind = kind;
-    w.boxes = {b};
-    items.push_back(std::move(w));
+  auto add_all = [&](SearchKind kind, const std::vector<FlatBox>& boxes) {
+    for (const FlatBox& b : boxes) {
+      WorkItem w;
+      w.id = next_id++;
+      w.cell = cell;
+      w.kind = kind;
+      w.boxes = {b};
+      items.push_back(std::move(w));
+    }
+  };
+  const Box<2> j = domain_.box();
+  const Box<4> ball = BallDomain::box();
+  const std::array<int, 4> ball_parts = {settings_.node_split_m, settings_.node_split_m, settings_.node_split_r,
+                                         settings_.node_split_phi};
+  const int n = settings_.pair_split;
+  // Unordered pairs: items entirely with θ2(a) > θ2(b) hold nothing to search.
+  auto ordered = [](std::vector<FlatBox> boxes) {
+    std::vector<FlatBox> out;
+    for (const FlatBox& b : boxes)
+      if (!(b[0] > b[5])) out.push_back(b);
+    return out;
   };
   if (settings_.search_cusps) {
     std::vector<FlatBox> boxes;
     for (const Box<2>& piece : domain_.outside_bands())
       split_grid<2>(piece, {settings_.cusp_split, settings_.cusp_split}, boxes);
-    for (const FlatBox& b : boxes) add(SearchKind::Cusp, b);
+    add_all(SearchKind::Cusp, boxes);
     if (by_continuation()) {
-      const int n = settings_.cusp_split;
-      std::vector<FlatBox> pieces;
-      split_grid<4>(RegularityProblem::whole(domain_.box(), parameters(), *swept_), {n, n, 1, 1}, pieces);
-      for (const FlatBox& b : pieces) add(SearchKind::Regular, b);
+      boxes.clear();
+      const int c = settings_.cusp_split;
+      split_grid<4>(RegularityProblem::whole(j, parameters(), *swept_), {c, c, 1, 1}, boxes);
+      add_all(SearchKind::Regular, boxes);
     }
   }
   if (settings_.search_nodes) {
     std::vector<FlatBox> boxes;
-    split_grid<4>(BallDomain::box(), {settings_.node_split_m, settings_.node_split_m,
-                                      settings_.node_split_r, settings_.node_split_phi},
-                  boxes);
-    for (const FlatBox& b : boxes) add(SearchKind::Node, b);
+    split_grid<4>(ball, ball_parts, boxes);
+    add_all(SearchKind::Node, boxes);
     boxes.clear();
-    const Box<2> j = domain_.box();
-    const int n = settings_.pair_split;
     split_grid<4>(Box<4>(j(0), j(1), j(0), j(1)), {n, n, n, n}, boxes);
-    // Unordered pairs: items entirely with θ2(a) > θ2(b) hold nothing to search.
-    for (const FlatBox& b : boxes)
-      if (!(b[0] > b[5])) add(SearchKind::Pair, b);
+    add_all(SearchKind::Pair, ordered(boxes));
+    if (by_continuation()) {
+      boxes.clear();
+      split_grid<6>(with_parameters(ball, parameters(), *swept_),
+                    {ball_parts[0], ball_parts[1], ball_parts[2], ball_parts[3], 1, 1}, boxes);
+      add_all(SearchKind::NodeRegular, boxes);
+      boxes.clear();
+      split_grid<6>(with_parameters(Box<4>(j(0), j(1), j(0), j(1)), parameters(), *swept_), {n, n, n, n, 1, 1},
+                    boxes);
+      add_all(SearchKind::PairRegular, ordered(boxes));
+    }
   }
   return items;
 }
@@ -101,58 +122,6 @@ ItemResult CaseAnalysis::run(const WorkItem& item) const {
   }
   return runner.result();
 }
-
-struct ItemRunner::Cusp {
-  CuspProblem problem;
-  BranchAndBound<CuspProblem> bb;
-  explicit Cusp(const CaseAnalysis& a)
-      : problem(a.cusp_search_system(), a.domain(), a.cusp_search_settings()), bb(problem) {}
-};
-
-struct ItemRunner::Regular {
-  RegularityProblem problem;
-  BranchAndBound<RegularityProblem> bb;
-  explicit Regular(const CaseAnalysis& a)
-      : problem(a.cusp_system(), a.parameters(), a.swept(), a.settings().cusp_precision), bb(problem) {}
-};
-
-struct ItemRunner::Pair {
-  PairProblem problem;
-  BranchAndBound<PairProblem> bb;
-  explicit Pair(const CaseAnalysis& a)
-      : problem(a.pair_system(), a.readings(), a.singular_cover(), a.domain(), a.settings()), bb(problem) {}
-};
-
-struct ItemRunner::Node {
-  NodeProblem problem;
-  BranchAndBound<NodeProblem> bb;
-  explicit Node(const CaseAnalysis& a)
-      : problem(a.ball_system(), a.readings(), a.singular_cover(), a.domain(), a.settings()), bb(problem) {}
-};
-
-ItemRunner::ItemRunner(const CaseAnalysis& analysis, const WorkItem& item) : item_(item) {
-  switch (item.kind) {
-    case SearchKind::Cusp:
-      cusp_ = std::make_unique<Cusp>(analysis);
-      for (const FlatBox& b : item.boxes) cusp_->bb.push(unflatten<2>(b));
-      break;
-    case SearchKind::Node:
-      node_ = std::make_unique<Node>(analysis);
-      for (const FlatBox& b : item.boxes) node_->bb.push(unflatten<4>(b));
-      break;
-    case SearchKind::Pair:
-      pair_ = std::make_unique<Pair>(analysis);
-      for (const FlatBox& b : item.boxes) pair_->bb.push(unflatten<4>(b));
-      break;
-    case SearchKind::Regular:
-      if (!analysis.by_continuation()) throw std::invalid_argument("a Regular item for a case not by continuation");
-      regular_ = std::make_unique<Regular>(analysis);
-      for (const FlatBox& b : item.boxes) regular_->bb.push(unflatten<4>(b));
-      break;
-  }
-}
-
-ItemRunner::~ItemRunner() = default;
 
 namespace {
 // The conclusions of each kind of search, in the fields of an ItemResult.
@@ -169,54 +138,111 @@ void collect(const PairProblem& p, ItemResult& r) {
   r.pair_roots = p.roots;
   r.pair_undecided = p.undecided;
 }
+void collect(const BallRegularityProblem& p, ItemResult& r) { r.node_undecided = p.undecided; }
+void collect(const PairRegularityProblem& p, ItemResult& r) { r.pair_undecided = p.undecided; }
 void forget(CuspProblem& p) { p.cusps.clear(), p.undecided.clear(); }
 void forget(RegularityProblem& p) { p.undecided.clear(); }
 void forget(NodeProblem& p) { p.roots.clear(), p.undecided.clear(); }
 void forget(PairProblem& p) { p.roots.clear(), p.undecided.clear(); }
+void forget(BallRegularityProblem& p) { p.undecided.clear(); }
+void forget(PairRegularityProblem& p) { p.undecided.clear(); }
 }  // namespace
 
-// Calls f(problem, branch_and_bound) of the item's kind.
-template <class F>
-decltype(auto) ItemRunner::visit(F&& f) const {
-  if (cusp_) return f(cusp_->problem, cusp_->bb);
-  if (node_) return f(node_->problem, node_->bb);
-  if (pair_) return f(pair_->problem, pair_->bb);
-  return f(regular_->problem, regular_->bb);
+struct ItemRunner::Search {
+  virtual ~Search() = default;
+  virtual void run(std::size_t budget) = 0;
+  virtual std::size_t pending() const = 0;
+  virtual SearchStats stats() const = 0;
+  virtual void take_stats() = 0;
+  virtual std::vector<FlatBox> donate(std::size_t count) = 0;
+  virtual std::vector<FlatBox> pending_boxes() const = 0;
+  virtual void collect(ItemResult& r) const = 0;
+  virtual void forget() = 0;
+};
+
+namespace {
+
+template <class Problem>
+struct Searcher final : ItemRunner::Search {
+  static constexpr int N = Problem::BoxType::RowsAtCompileTime;
+  Problem problem;
+  BranchAndBound<Problem> bb;
+  template <class... Args>
+  Searcher(const std::vector<FlatBox>& boxes, Args&&... args) : problem(std::forward<Args>(args)...), bb(problem) {
+    for (const FlatBox& b : boxes) bb.push(unflatten<N>(b));
+  }
+  void run(std::size_t budget) override { bb.run(budget); }
+  std::size_t pending() const override { return bb.pending(); }
+  SearchStats stats() const override { return bb.stats(); }
+  void take_stats() override { bb.take_stats(); }
+  std::vector<FlatBox> donate(std::size_t count) override { return flat(bb.take_bottom(count)); }
+  std::vector<FlatBox> pending_boxes() const override { return flat(bb.pending_boxes()); }
+  void collect(ItemResult& r) const override { thom::collect(problem, r); }
+  void forget() override { thom::forget(problem); }
+  static std::vector<FlatBox> flat(const std::vector<typename Problem::BoxType>& boxes) {
+    std::vector<FlatBox> out;
+    for (const auto& b : boxes) out.push_back(flatten<N>(b));
+    return out;
+  }
+};
+
+template <class Problem, class... Args>
+std::unique_ptr<ItemRunner::Search> searcher(const WorkItem& item, Args&&... args) {
+  return std::make_unique<Searcher<Problem>>(item.boxes, std::forward<Args>(args)...);
 }
+
+}  // namespace
+
+ItemRunner::ItemRunner(const CaseAnalysis& a, const WorkItem& item) : item_(item) {
+  const CaseSystems& point = a.search_systems();
+  const SearchSettings& s = a.search_settings();
+  auto continuation = [&] {
+    if (!a.by_continuation()) throw std::invalid_argument("a continuation item for a case not by continuation");
+    const CaseSystems& box = a.box_systems();
+    return CellSystems{box.cusp, box.ball, box.readings, box.cover, a.domain()};
+  };
+  const double precision = a.settings().cusp_precision;  // the cell's: the continuation searches'
+  switch (item.kind) {
+    case SearchKind::Cusp:
+      search_ = searcher<CuspProblem>(item, point.cusp, a.domain(), s);
+      break;
+    case SearchKind::Node:
+      search_ = searcher<NodeProblem>(item, point.ball, point.readings, point.cover, a.domain(), s);
+      break;
+    case SearchKind::Pair:
+      search_ = searcher<PairProblem>(item, point.pair, point.readings, point.cover, a.domain(), s);
+      break;
+    case SearchKind::Regular:
+      continuation();
+      search_ = searcher<RegularityProblem>(item, a.cusp_system(), a.parameters(), a.swept(), precision,
+                                            a.settings().search_nodes);
+      break;
+    case SearchKind::NodeRegular:
+      search_ = searcher<BallRegularityProblem>(item, continuation(), a.parameters(), a.swept(), precision);
+      break;
+    case SearchKind::PairRegular:
+      search_ = searcher<PairRegularityProblem>(item, continuation(), a.parameters(), a.swept(), precision);
+      break;
+  }
+  if (!search_) throw std::invalid_argument("an item of unknown kind");
+}
+
+ItemRunner::~ItemRunner() = default;
 
 bool ItemRunner::step(std::size_t budget) {
   const auto t0 = std::chrono::steady_clock::now();
   {
     UpwardRounding up;
-    visit([&](auto&, auto& bb) { bb.run(budget); });
+    search_->run(budget);
   }
   seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return pending() == 0;
 }
 
-SearchStats ItemRunner::stats() const {
-  return visit([](auto&, auto& bb) { return bb.stats(); });
-}
-
-std::size_t ItemRunner::pending() const {
-  return visit([](auto&, auto& bb) { return bb.pending(); });
-}
-
-std::vector<FlatBox> ItemRunner::donate(std::size_t count) {
-  return visit([&](auto&, auto& bb) {
-    std::vector<FlatBox> out;
-    for (const auto& b : bb.take_bottom(count)) out.push_back(flatten(b));
-    return out;
-  });
-}
-
-std::vector<FlatBox> ItemRunner::pending_boxes() const {
-  return visit([](auto&, auto& bb) {
-    std::vector<FlatBox> out;
-    for (const auto& b : bb.pending_boxes()) out.push_back(flatten(b));
-    return out;
-  });
-}
+SearchStats ItemRunner::stats() const { return search_->stats(); }
+std::size_t ItemRunner::pending() const { return search_->pending(); }
+std::vector<FlatBox> ItemRunner::donate(std::size_t count) { return search_->donate(count); }
+std::vector<FlatBox> ItemRunner::pending_boxes() const { return search_->pending_boxes(); }
 
 ItemResult ItemRunner::result() const {
   ItemResult r;
@@ -224,20 +250,16 @@ ItemResult ItemRunner::result() const {
   r.cell = item_.cell;
   r.kind = item_.kind;
   r.seconds = seconds_;
-  visit([&](auto& problem, auto& bb) {
-    collect(problem, r);
-    r.stats = bb.stats();
-  });
+  search_->collect(r);
+  r.stats = search_->stats();
   return r;
 }
 
 ItemResult ItemRunner::take_result() {
   ItemResult r = result();
   seconds_ = 0.0;
-  visit([](auto& problem, auto& bb) {
-    forget(problem);
-    bb.take_stats();
-  });
+  search_->forget();
+  search_->take_stats();
   return r;
 }
 

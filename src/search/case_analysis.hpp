@@ -6,16 +6,10 @@
 #include <array>
 #include <memory>
 #include <optional>
-#include <variant>
 
 #include "model/kinematic_map.hpp"
-#include "search/branch_and_bound.hpp"
-#include "search/cusp_search.hpp"
 #include "search/internal_motion.hpp"
 #include "search/joint_domain.hpp"
-#include "search/node_search.hpp"
-#include "search/pair_search.hpp"
-#include "search/regularity_search.hpp"
 #include "search/settings.hpp"
 #include "search/singular_cover.hpp"
 #include "search/work.hpp"
@@ -26,34 +20,49 @@
 
 namespace thom {
 
+/// Everything the searches read for one parameter box, built once.
+struct CaseSystems {
+  CaseSystems(const Parameters& params, int cover_depth);
+  CaseSystems(const CaseSystems&) = delete;
+  CaseSystems& operator=(const CaseSystems&) = delete;
+
+  KinematicMap map;
+  CuspSystem cusp;
+  BallSystem ball;
+  MapReadings readings;
+  PairSystem pair;
+  SingularCover cover;  // of {σ = 0}, for the node searches (empty when they do not run)
+};
+
 class CaseAnalysis {
  public:
   CaseAnalysis(const Parameters& params, const SearchSettings& settings);
 
-  const Parameters& parameters() const { return map_.parameters(); }
+  const Parameters& parameters() const { return box_->map.parameters(); }
   const SearchSettings& settings() const { return settings_; }
-  const KinematicMap& map() const { return map_; }
-  const CuspSystem& cusp_system() const { return cusp_; }
-  const BallSystem& ball_system() const { return ball_; }
-  const MapReadings& readings() const { return readings_; }
-  const PairSystem& pair_system() const { return pair_; }
-  const SingularCover& singular_cover() const { return cover_; }
   const JointDomain& domain() const { return domain_; }
   const InternalMotion& internal_motion() const { return im_; }
+  /// The systems of the whole parameter box.
+  const CaseSystems& box_systems() const { return *box_; }
+  const KinematicMap& map() const { return box_->map; }
+  const CuspSystem& cusp_system() const { return box_->cusp; }
+  const BallSystem& ball_system() const { return box_->ball; }
+  const MapReadings& readings() const { return box_->readings; }
 
-  /// Cusp counts of this parameter box by continuation (regularity_search.hpp): when
-  /// the box has one or two interval parameters, no band set aside for internal motion,
-  /// J is the whole torus and only cusps are asked for. The cusp search then runs on the centre manipulator, and Regular items
-  /// prove that its count holds for the whole box.
+  /// Counts of this parameter box by continuation (regularity_search.hpp for cusps,
+  /// node_regularity.hpp for nodes): when the box has one or two wide parameters, no
+  /// band set aside for internal motion, J is the whole torus and cusps are asked for.
+  /// The point searches then run on the centre manipulator, and the continuation items
+  /// prove that its counts hold for the whole box.
   bool by_continuation() const { return swept_.has_value(); }
-  /// The system the cusp items search: the box's, or its centre's by continuation.
-  const CuspSystem& cusp_search_system() const { return centre_cusp_ ? *centre_cusp_ : cusp_; }
-  /// Their settings: by continuation the centre is searched at a precision of at least
-  /// kCentrePrecision (a point search, cheap; the cell's precision, for the regularity
-  /// search, may be far coarser).
-  const SearchSettings& cusp_search_settings() const { return centre_cusp_ ? centre_settings_ : settings_; }
+  /// The systems and settings the point searches (cusp, node, pair items) use: the
+  /// box's, or its centre's by continuation — searched at a precision of at least
+  /// kCentrePrecision (a point search, cheap; the cell's precision, for the continuation
+  /// searches, may be far coarser).
+  const CaseSystems& search_systems() const { return centre_ ? *centre_ : *box_; }
+  const SearchSettings& search_settings() const { return centre_ ? centre_settings_ : settings_; }
   static constexpr double kCentrePrecision = 1e-4;
-  /// The interval parameters (by continuation only).
+  /// The wide parameters (by continuation only).
   const std::array<int, 2>& swept() const { return *swept_; }
 
   /// The cusp items first (they are fast, and node results are resolved against them).
@@ -63,18 +72,12 @@ class CaseAnalysis {
   ItemResult run(const WorkItem& item) const;
 
  private:
-  KinematicMap map_;
   SearchSettings settings_;
-  CuspSystem cusp_;
-  BallSystem ball_;
-  MapReadings readings_;
-  PairSystem pair_;
-  SingularCover cover_;
+  std::unique_ptr<CaseSystems> box_;
   InternalMotion im_;
   JointDomain domain_;
   std::optional<std::array<int, 2>> swept_;  // set: by continuation
-  std::unique_ptr<KinematicMap> centre_map_;
-  std::unique_ptr<CuspSystem> centre_cusp_;
+  std::unique_ptr<CaseSystems> centre_;
   SearchSettings centre_settings_;
 };
 
@@ -100,18 +103,11 @@ class ItemRunner {
   /// conclusions so far are reported and the rest continues as a new item).
   ItemResult take_result();
 
+  struct Search;  // one kind's problem and its branch and bound
+
  private:
-  struct Cusp;
-  struct Node;
-  struct Pair;
-  struct Regular;
-  template <class F>
-  decltype(auto) visit(F&& f) const;
   const WorkItem item_;
-  std::unique_ptr<Cusp> cusp_;
-  std::unique_ptr<Node> node_;
-  std::unique_ptr<Pair> pair_;
-  std::unique_ptr<Regular> regular_;
+  std::unique_ptr<Search> search_;
   double seconds_ = 0.0;
 };
 

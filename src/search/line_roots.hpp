@@ -21,30 +21,51 @@
 
 namespace thom {
 
+// Each function takes the cusp system of a parameter box, or of a sub-box of it
+// (CuspSystem::OnSubBox): both read p_x, σ and their derivatives over joint boxes.
+
 /// p_x ≠ 0 on θ3 for every parameter (always true when det Df does not factor).
-bool off_lines(const CuspSystem& sys, const Interval& theta3);
+template <class System>
+bool off_lines(const System& sys, const Interval& theta3);
 
 /// The points of a and b may lie on one line: both boxes meet a line, at θ3 values that
 /// may coincide (modulo 2π).
-bool may_share_a_line(const CuspSystem& sys, const Box<2>& a, const Box<2>& b);
+template <class System>
+bool may_share_a_line(const System& sys, const Box<2>& a, const Box<2>& b);
 
 /// An enclosure of the single line in θ3 (one zero of p_x there, for every parameter),
 /// proved by interval Newton; nothing when not proved.
-std::optional<Interval> line_in(const CuspSystem& sys, const Interval& theta3);
+template <class System>
+std::optional<Interval> line_in(const System& sys, const Interval& theta3);
+
+/// σ ≠ 0 at every point of the box on a line (for every parameter): {σ = 0} does not
+/// meet the lines there.
+template <class System>
+bool sigma_off_lines(const System& sys, const Box<2>& x);
 
 /// The cusp system's root in `unique` (a box where it is unique) lies on a line.
-bool cusp_root_on_line(const CuspSystem& sys, const Box<2>& unique);
+template <class System>
+bool cusp_root_on_line(const System& sys, const Box<2>& unique);
 
 /// Two points of one line with σ = 0: (a2, line) ∈ a and (b2, line) ∈ b.
 struct LinePair {
   Interval line, a2, b2;
 };
 /// Proves, for every parameter, a pair of points of one line in a × b where σ = 0.
-std::optional<LinePair> pair_on_line(const CuspSystem& sys, const Box<2>& a, const Box<2>& b);
+template <class System>
+std::optional<LinePair> pair_on_line(const System& sys, const Box<2>& a, const Box<2>& b);
 
 /// The root of system (3) in `unique` (pair coordinates: θ2, θ3 of a, then of b), or of
 /// the ball system in `unique` (ball coordinates), is such a pair of one line.
-bool pair_root_on_line(const CuspSystem& sys, const Box<4>& unique);
-bool ball_root_on_line(const CuspSystem& sys, const Box<4>& unique);
+template <class System>
+bool pair_root_on_line(const System& sys, const Box<4>& unique);
+template <class System>
+bool ball_root_on_line(const System& sys, const Box<4>& unique);
+
+/// Where a and b may share a line, the roots there whose two points lie on it stay on
+/// it (for node counts by continuation): σ_θ2 ≠ 0 at both points (the two zeros of σ
+/// along the line persist) and ∂p_x/∂θ3 ≠ 0 (so does the line).
+template <class System>
+bool line_pairs_stay(const System& sys, const Box<2>& a, const Box<2>& b);
 
 }  // namespace thom

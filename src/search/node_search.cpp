@@ -11,22 +11,21 @@ NodeProblem::NodeProblem(const BallSystem& ball, const MapReadings& map, const S
                          const JointDomain& domain, const SearchSettings& settings)
     : ball_(ball), map_(map), cover_(cover), domain_(domain), settings_(settings), limit_(BallDomain::box()) {}
 
-bool NodeProblem::excluded_by_pair(const Box<4>& x) const {
+bool ball_box_excluded(const Box<4>& x, const JointDomain& domain, const SingularCover& cover,
+                       const MapReadings& map, const Deviations* deviation) {
   Box<2> plus, minus;
   if (!pair_points(x, plus, minus)) return true;  // only r < 0: complex pairs
   // x+ − x− = 2√r u must stay in the square of lifts (other lifts are the same pairs).
   const double dmax = BallDomain::max_difference();
   for (int i = 0; i < 2; ++i)
     if (mig(plus(i) - minus(i)) > dmax) return true;
-  if (domain_.locate(plus) == Where::Outside || domain_.locate(minus) == Where::Outside)
-    return true;
-  if (domain_.locate_band(plus) == Where::Inside || domain_.locate_band(minus) == Where::Inside)
-    return true;
-  return pair_excluded(cover_, map_, plus, minus);
+  if (domain.locate(plus) == Where::Outside || domain.locate(minus) == Where::Outside) return true;
+  if (domain.locate_band(plus) == Where::Inside || domain.locate_band(minus) == Where::Inside) return true;
+  return pair_excluded(cover, map, plus, minus, deviation);
 }
 
 void NodeProblem::process(const Box<4>& x, std::vector<Box<4>>& children, SearchStats& stats) {
-  if (excluded_by_pair(x)) {
+  if (ball_box_excluded(x, domain_, cover_, map_)) {
     ++stats.excluded;
     return;
   }

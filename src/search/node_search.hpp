@@ -15,6 +15,13 @@
 
 namespace thom {
 
+/// The cheap tests on the two joint boxes x± of a ball box: no real pair (r < 0), a
+/// difference outside the square of lifts, a point outside J or in a set-aside band, or
+/// no singular pair with one image (pair_test.hpp). For the parameters of a sub-box of
+/// the map's with `deviation`.
+bool ball_box_excluded(const Box<4>& x, const JointDomain& domain, const SingularCover& cover,
+                       const MapReadings& map, const Deviations* deviation = nullptr);
+
 class NodeProblem {
  public:
   using BoxType = Box<4>;
@@ -28,7 +35,6 @@ class NodeProblem {
   std::vector<UndecidedBox<4>> undecided;
 
  private:
-  bool excluded_by_pair(const Box<4>& x) const;
   void certify(const Box<4>& unique, SearchStats& stats);
 
   const BallSystem& ball_;

@@ -26,18 +26,19 @@ PairProblem::PairProblem(const PairSystem& system, const MapReadings& map, const
   limit_ = Box<4>(j(0), j(1), j(0), j(1));
 }
 
-bool PairProblem::excluded_cheaply(const Box<4>& x) const {
+bool pair_box_excluded(const Box<4>& x, const JointDomain& domain, const SingularCover& cover,
+                       const MapReadings& map, const Deviations* deviation, double near) {
   const Box<2> a(x(0), x(1)), b(x(2), x(3));
   // Unordered pairs: keep θ2(a) ≤ θ2(b) (the pairs on θ2(a) = θ2(b) may come twice).
   if (lo(a(0)) > hi(b(0))) return true;
   // Entirely near the diagonal: the ball system's part.
-  if (torus_gap_sup(b(0) - a(0)) < kNearPairs && torus_gap_sup(b(1) - a(1)) < kNearPairs) return true;
-  if (domain_.locate_band(a) == Where::Inside || domain_.locate_band(b) == Where::Inside) return true;
-  return pair_excluded(cover_, map_, a, b);
+  if (torus_gap_sup(b(0) - a(0)) < near && torus_gap_sup(b(1) - a(1)) < near) return true;
+  if (domain.locate_band(a) == Where::Inside || domain.locate_band(b) == Where::Inside) return true;
+  return pair_excluded(cover, map, a, b, deviation);
 }
 
 void PairProblem::process(const Box<4>& x, std::vector<Box<4>>& children, SearchStats& stats) {
-  if (excluded_cheaply(x)) {
+  if (pair_box_excluded(x, domain_, cover_, map_)) {
     ++stats.excluded;
     return;
   }

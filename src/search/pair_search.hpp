@@ -21,6 +21,13 @@ constexpr double kNearPairs = 0.5;
 /// Largest distance to 2πZ of the points of d.
 double torus_gap_sup(const Interval& d);
 
+/// The cheap tests on a pair box (a, b): the other order of an unordered pair, near
+/// the diagonal (the ball system's part), a point in a set-aside band, or no singular
+/// pair with one image (pair_test.hpp). With `deviation`: for a parameter sub-box.
+/// `near`: the max-norm distance below which pairs are the ball system's.
+bool pair_box_excluded(const Box<4>& x, const JointDomain& domain, const SingularCover& cover,
+                       const MapReadings& map, const Deviations* deviation = nullptr, double near = kNearPairs);
+
 class PairProblem {
  public:
   using BoxType = Box<4>;  // (θ2, θ3) of a, then of b
@@ -34,7 +41,6 @@ class PairProblem {
   std::vector<UndecidedBox<4>> undecided;
 
  private:
-  bool excluded_cheaply(const Box<4>& x) const;
   void certify(const Box<4>& unique, SearchStats& stats);
 
   const PairSystem& sys_;

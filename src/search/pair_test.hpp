@@ -9,7 +9,9 @@
 
 namespace thom {
 
-/// True when no node pair (a, b) with a ∈ A, b ∈ B can exist.
-bool pair_excluded(const SingularCover& cover, const MapReadings& map, const Box<2>& a, const Box<2>& b);
+/// True when no node pair (a, b) with a ∈ A, b ∈ B can exist (for the parameters of a
+/// sub-box only, with its `deviation`; the cover is the whole box's).
+bool pair_excluded(const SingularCover& cover, const MapReadings& map, const Box<2>& a, const Box<2>& b,
+                   const Deviations* deviation = nullptr);
 
 }  // namespace thom

@@ -48,9 +48,11 @@ class RegularityProblem {
  public:
   using BoxType = Box<4>;  // (θ2, θ3, q1, q2); q2 = [0, 0] when there is one parameter
 
-  /// `cell_system` is the cusp system of the whole parameter box `cell`.
+  /// `cell_system` is the cusp system of the whole parameter box `cell`. With
+  /// `smooth_singular_set` (node counts by continuation, node_regularity.hpp) it also
+  /// proves {σ = 0} smooth (no root of F with w = 0 on it) and never tangent to a line.
   RegularityProblem(const CuspSystem& cell_system, const Parameters& cell, std::array<int, 2> swept,
-                    double precision);
+                    double precision, bool smooth_singular_set = false);
 
   /// The box J × P the search starts from.
   static Box<4> whole(const Box<2>& joint, const Parameters& cell, std::array<int, 2> swept);
@@ -65,6 +67,7 @@ class RegularityProblem {
   const Parameters cell_;
   const std::array<int, 2> swept_;
   const double precision_;
+  const bool smooth_;
 };
 
 }  // namespace thom

@@ -77,12 +77,12 @@ constexpr int kParameterBisections = 12;
 constexpr int kRebuildEvery = 3;
 
 bool is_cusp_root_on(const BallRoot& b, const CuspRecord& c, const Parameters& q, const CuspSystem& base,
-                     const CaseAnalysis& a, int depth) {
+                     const SearchSettings& s, int depth) {
   const Box<2> m(b.unique(kM2), b.unique(kM3));
   const CuspSystem::OnSubBox sys(base, q);
   Box<2> t;
   try {
-    t = align(tighten<2>(sys, c.unique, a.settings().newton), m);
+    t = align(tighten<2>(sys, c.unique, s.newton), m);
   } catch (const std::exception&) {
     return false;  // no enclosure on this piece
   }
@@ -95,18 +95,19 @@ bool is_cusp_root_on(const BallRoot& b, const CuspRecord& c, const Parameters& q
   low[widest] = Interval(lo(q[widest]), mid(q[widest]), true);
   high[widest] = Interval(mid(q[widest]), hi(q[widest]), true);
   if ((depth - 1) % kRebuildEvery != 0)
-    return is_cusp_root_on(b, c, low, base, a, depth - 1) && is_cusp_root_on(b, c, high, base, a, depth - 1);
-  return is_cusp_root_on(b, c, low, CuspSystem(KinematicMap(low)), a, depth - 1) &&
-         is_cusp_root_on(b, c, high, CuspSystem(KinematicMap(high)), a, depth - 1);
+    return is_cusp_root_on(b, c, low, base, s, depth - 1) && is_cusp_root_on(b, c, high, base, s, depth - 1);
+  return is_cusp_root_on(b, c, low, CuspSystem(KinematicMap(low)), s, depth - 1) &&
+         is_cusp_root_on(b, c, high, CuspSystem(KinematicMap(high)), s, depth - 1);
 }
 
-bool is_cusp_root(const BallRoot& b, const CuspRecord& c, const CaseAnalysis& a) {
+// `sys`: the systems the point searches ran on (the centre's, by continuation).
+bool is_cusp_root(const BallRoot& b, const CuspRecord& c, const CaseSystems& sys, const SearchSettings& s) {
   const Box<2> m(b.unique(kM2), b.unique(kM3));
   const Box<2> t = align(c.tight, m);
   if (!box_overlaps<2>(t, m)) return false;
-  const IVector<2> w = a.cusp_system().read(t).w;
+  const IVector<2> w = sys.cusp.read(t).w;
   if (box_subset<2>(t, m) && kernel_angle_in(b.unique(kPhi), w)) return true;
-  if (is_cusp_root_on(b, c, a.parameters(), a.cusp_system(), a, kParameterBisections)) return true;
+  if (is_cusp_root_on(b, c, sys.map.parameters(), sys.cusp, s, kParameterBisections)) return true;
   // The kernel direction moves with the cusp too: widen φ until it brackets the
   // direction of w over the whole cusp box (all parameters), then prove uniqueness there.
   Box<4> grown = b.unique;
@@ -117,7 +118,7 @@ bool is_cusp_root(const BallRoot& b, const CuspRecord& c, const CaseAnalysis& a)
     grown(kPhi) = b.unique(kPhi) + symmetric(factor * phi_width);
     if (!kernel_angle_in(grown(kPhi), w)) continue;
     Box<4> u;
-    if (!prove_by_inflation<4>(a.ball_system(), grown, BallDomain::box(), a.settings().newton, u)) return false;
+    if (!prove_by_inflation<4>(sys.ball, grown, BallDomain::box(), s.newton, u)) return false;
     return box_subset<2>(t, Box<2>(u(kM2), u(kM3))) && contains_zero(u(kR)) && kernel_angle_in(u(kPhi), w);
   }
   return false;
@@ -184,6 +185,8 @@ CaseReport CaseCollector::resolve(const CaseAnalysis& analysis) const {
   const SearchSettings& s = analysis.settings();
   rep.cusps_searched = s.search_cusps;
   rep.cusps_at_centre = analysis.by_continuation();
+  rep.nodes_at_centre = analysis.by_continuation() && s.search_nodes;
+  const CaseSystems& point = analysis.search_systems();
   rep.nodes_searched = s.search_nodes;
   rep.cusp_stats = cusp_stats;
   rep.node_stats = node_stats;
@@ -219,7 +222,7 @@ CaseReport CaseCollector::resolve(const CaseAnalysis& analysis) const {
     minus = JointDomain::reduce(minus);
     const Where wp = dom.locate(plus), wm = dom.locate(minus);
     if (wp == Where::Outside || wm == Where::Outside) return;
-    const CuspSystem& sys = analysis.cusp_system();
+    const CuspSystem& sys = point.cusp;
     if (may_share_a_line(sys, plus, minus)) {
       if (!(by_pair ? pair_root_on_line(sys, root.unique) : ball_root_on_line(sys, root.unique)))
         (by_pair ? rep.pair_undecided : rep.node_undecided).push_back({proof, Undecided::InternalMotion});
@@ -238,7 +241,7 @@ CaseReport CaseCollector::resolve(const CaseAnalysis& analysis) const {
     n.second = plus_first ? minus : plus;
     n.ball = proof;
     n.proved_by_pair = by_pair;
-    const auto ra = analysis.readings().read(n.first), rb = analysis.readings().read(n.second);
+    const auto ra = point.readings.read(n.first), rb = point.readings.read(n.second);
     for (int i = 0; i < 2; ++i)
       if (!intersect(ra.f(i), rb.f(i), n.workspace(i))) n.workspace(i) = hull(ra.f(i), rb.f(i));
     candidates.push_back(n);
@@ -247,7 +250,7 @@ CaseReport CaseCollector::resolve(const CaseAnalysis& analysis) const {
     if (contains_zero(b.tight(kR))) {
       bool matched = false;
       for (std::size_t i = 0; i < rep.cusps.size() && !matched; ++i)
-        if (is_cusp_root(b, rep.cusps[i], analysis)) {
+        if (is_cusp_root(b, rep.cusps[i], point, analysis.search_settings())) {
           matched = true;
           ++cusp_hits[i];
         }
@@ -278,7 +281,7 @@ CaseReport CaseCollector::resolve(const CaseAnalysis& analysis) const {
     for (const NodeRecord& k : rep.nodes) {
       if (!might_be_same_node(n, k)) continue;
       merged = true;
-      if (!same_node(n, k, analysis.readings()))
+      if (!same_node(n, k, point.readings))
         (n.proved_by_pair ? rep.pair_undecided : rep.node_undecided).push_back({n.ball, Undecided::Degenerate});
       break;
     }

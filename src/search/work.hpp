@@ -14,11 +14,15 @@ namespace thom {
 /// Cusp: joint boxes, cusp system. Node: ball boxes near the diagonal, ball system.
 /// Pair: pairs of joint boxes far from the diagonal, system (3). Regular: boxes
 /// (θ2, θ3, q1, q2) of J × P where the cusp system must be regular (cusp counts over a
-/// parameter box by continuation, regularity_search.hpp).
-enum class SearchKind : int { Cusp = 0, Node = 1, Pair = 2, Regular = 3 };
+/// parameter box by continuation, regularity_search.hpp). NodeRegular, PairRegular:
+/// boxes (ball or pair coordinates, q1, q2) where the ball system and system (3) must
+/// be regular (node counts by continuation, node_regularity.hpp).
+enum class SearchKind : int { Cusp = 0, Node = 1, Pair = 2, Regular = 3, NodeRegular = 4, PairRegular = 5 };
+constexpr int kLastSearchKind = 5;
 
-/// A box of up to 4 dimensions as (lo, hi) pairs.
-using FlatBox = std::array<double, 8>;
+/// A box of up to kFlatDims dimensions as (lo, hi) pairs (unused ones zero).
+constexpr int kFlatDims = 6;
+using FlatBox = std::array<double, 2 * kFlatDims>;
 
 template <int N>
 FlatBox flatten(const Box<N>& b) {

@@ -9,7 +9,19 @@
 namespace thom {
 
 BallSystem::BallSystem(const KinematicMap& map)
-    : bundle_({map.f(0), map.f(1), map.sigma()}) {}
+    : bundle_({map.f(0), map.f(1), map.sigma()}), params_(map.param_box()) {}
+
+IVector<4> BallSystem::OnSubBox::value(const Box<4>& box) const {
+  IVector<4> v;
+  evaluate(box, &v, nullptr);
+  return v;
+}
+
+IMatrix<4> BallSystem::OnSubBox::jacobian(const Box<4>& box) const {
+  IMatrix<4> j;
+  evaluate(box, nullptr, &j);
+  return j;
+}
 
 IVector<4> BallSystem::value(const Box<4>& box) const {
   IVector<4> v;
@@ -37,7 +49,7 @@ struct WaveFactors {
 
 }  // namespace
 
-void BallSystem::evaluate(const Box<4>& box, IVector<4>* value, IMatrix<4>* jac) const {
+void BallSystem::evaluate(const Box<4>& box, IVector<4>* value, IMatrix<4>* jac, const Deviations* deviation) const {
   thread_local Harmonics h;
   thread_local std::vector<WaveFactors> wf;
   const WaveSet& set = bundle_.waves();
@@ -107,12 +119,13 @@ void BallSystem::evaluate(const Box<4>& box, IVector<4>* value, IMatrix<4>* jac)
           ldd[kPhi] += Q * f.spC;
         }
       }
-      sum_s += layer.factor * ls;
-      sum_d += layer.factor * ld;
+      const Interval factor = TrigBundle::factor(layer, deviation);
+      sum_s += factor * ls;
+      sum_d += factor * ld;
       if (jac)
         for (int v = 0; v < 4; ++v) {
-          ds[v] += layer.factor * lds[v];
-          dd[v] += layer.factor * ldd[v];
+          ds[v] += factor * lds[v];
+          dd[v] += factor * ldd[v];
         }
     }
     if (g < 2) {

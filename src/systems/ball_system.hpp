@@ -21,11 +21,29 @@ class BallSystem final : public SquareSystem<4> {
 
   IVector<4> value(const Box<4>& box) const override;
   IMatrix<4> jacobian(const Box<4>& box) const override;
-  /// Either output may be null.
-  void evaluate(const Box<4>& box, IVector<4>* value, IMatrix<4>* jac) const;
+  /// Either output may be null. With `deviation`, for the parameters of a sub-box of the
+  /// map's box only (see CuspSystem::OnSubBox).
+  void evaluate(const Box<4>& box, IVector<4>* value, IMatrix<4>* jac, const Deviations* deviation = nullptr) const;
+
+  /// The same system for a sub-box of the parameters. Valid while this system lives.
+  class OnSubBox final : public SquareSystem<4> {
+   public:
+    OnSubBox(const BallSystem& whole, const Parameters& sub)
+        : whole_(whole), deviation_(deviations_of(whole.params_, sub.values())) {}
+    IVector<4> value(const Box<4>& box) const override;
+    IMatrix<4> jacobian(const Box<4>& box) const override;
+    void evaluate(const Box<4>& box, IVector<4>* value, IMatrix<4>* jac) const {
+      whole_.evaluate(box, value, jac, &deviation_);
+    }
+
+   private:
+    const BallSystem& whole_;
+    Deviations deviation_;
+  };
 
  private:
   TrigBundle bundle_;  // f1, f2, σ
+  ParamBox params_;
 };
 
 /// The two joint boxes x+ and x− of all real pairs (r ≥ 0) of a ball box; false when

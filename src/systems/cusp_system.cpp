@@ -3,20 +3,17 @@
 namespace thom {
 
 CuspSystem::CuspSystem(const KinematicMap& map)
-    : centre_(map.param_box().centre), sigma_is_det_(!map.det_factors()) {
+    : params_(map.param_box()), sigma_is_det_(!map.det_factors()) {
   UpwardRounding up;
   const TrigPoly w1 = -map.dsigma(1);
   const TrigPoly w2 = map.dsigma(0);
   const TrigPoly F1 = map.df(0, 0) * w1 + map.df(0, 1) * w2;
   const TrigPoly F2 = map.df(1, 0) * w1 + map.df(1, 1) * w2;
-  // p_x, ∂p_x/∂θ3 and ∂w2/∂θ2 only serve to place roots relative to the lines.
-  const bool lines = map.det_factors();
   bundle_ = TrigBundle({F1, F2, F1.derivative(0), F1.derivative(1), F2.derivative(0),
                         F2.derivative(1), map.sigma(), w1, w2, map.df(0, 0), map.df(0, 1),
-                        map.df(1, 0), map.df(1, 1), map.f(0), map.f(1),
-                        lines ? map.axis2_offset(0) : TrigPoly(),
-                        lines ? map.axis2_offset(0).derivative(1) : TrigPoly(),
-                        lines ? w2.derivative(0) : TrigPoly()});
+                        map.df(1, 0), map.df(1, 1), map.f(0), map.f(1)});
+  if (map.det_factors())
+    lines_ = TrigBundle({map.axis2_offset(0), map.axis2_offset(0).derivative(1), w2.derivative(0)});
 }
 
 namespace {
@@ -55,7 +52,6 @@ CuspSystem::Reading CuspSystem::read_with(const Box<2>& box, At at) const {
   r.w = IVector<2>(at(kW1, h), at(kW2, h));
   r.df << at(kDf11, h), at(kDf12, h), at(kDf21, h), at(kDf22, h);
   r.image = IVector<2>(at(kRho2, h), at(kZ, h));
-  if (!sigma_is_det_) r.px = at(kPx, h), r.dpx = at(kDpx, h), r.dw2 = at(kDw2, h);
   // Df·w (and det Df) also as products of the enclosures of their factors: along the
   // singular curve these are often much tighter than the expanded polynomials. Both
   // enclose the same real range, so their intersection does too.
@@ -64,14 +60,28 @@ CuspSystem::Reading CuspSystem::read_with(const Box<2>& box, At at) const {
   return r;
 }
 
+template <class At>
+CuspSystem::LineReading CuspSystem::lines_with(const Box<2>& box, At at) const {
+  if (sigma_is_det_) return {};
+  thread_local Harmonics h;  // apart from scratch(): callers may hold a reading from it
+  evaluate_harmonics(lines_.waves(), box(0), box(1), h);
+  return {at(kPx, h), at(kDpx, h), at(kDw2, h)};
+}
+
+CuspSystem::LineReading CuspSystem::read_lines(const Box<2>& box) const {
+  return lines_with(box, [&](int k, const Harmonics& h) { return lines_.value(k, h); });
+}
+
+CuspSystem::LineReading CuspSystem::OnSubBox::read_lines(const Box<2>& box) const {
+  return whole_.lines_with(box, [&](int k, const Harmonics& h) { return whole_.lines_.value(k, h, deviation_); });
+}
+
 CuspSystem::Reading CuspSystem::read(const Box<2>& box) const {
   return read_with(box, [&](int k, const Harmonics& h) { return bundle_.value(k, h); });
 }
 
-CuspSystem::OnSubBox::OnSubBox(const CuspSystem& whole, const Parameters& sub) : whole_(whole) {
-  UpwardRounding up;
-  for (int i = 0; i < kParamCount; ++i) deviation_[i] = sub[i] - whole.centre_[i];
-}
+CuspSystem::OnSubBox::OnSubBox(const CuspSystem& whole, const Parameters& sub)
+    : whole_(whole), deviation_(deviations_of(whole.params_, sub.values())) {}
 
 IVector<2> CuspSystem::OnSubBox::value(const Box<2>& box) const {
   Harmonics& h = scratch();

@@ -23,12 +23,17 @@ class CuspSystem final : public SquareSystem<2> {
     IVector<2> w;      // (−σ_θ3, σ_θ2)
     IMatrix<2> df;     // Df
     IVector<2> image;  // f = (ρ², z)
-    // Only when det Df = p_x·σ factors (internal motion possible; line_roots.hpp):
-    Interval px;       // p_x(θ3): the internal-motion lines are its zeros
-    Interval dpx;      // ∂p_x/∂θ3
-    Interval dw2;      // ∂w2/∂θ2 = ∂²σ/∂θ2²
   };
   Reading read(const Box<2>& box) const;
+
+  /// What places roots relative to the internal-motion lines (line_roots.hpp), only
+  /// when det Df = p_x·σ factors (else zero): read apart, it is rarely needed.
+  struct LineReading {
+    Interval px;   // p_x(θ3): the internal-motion lines are its zeros
+    Interval dpx;  // ∂p_x/∂θ3
+    Interval dw2;  // ∂w2/∂θ2 = ∂²σ/∂θ2²
+  };
+  LineReading read_lines(const Box<2>& box) const;
 
   /// f = (ρ², z) over a box.
   IVector<2> image(const Box<2>& box) const;
@@ -41,13 +46,15 @@ class CuspSystem final : public SquareSystem<2> {
   class OnSubBox final : public SquareSystem<2> {
    public:
     OnSubBox(const CuspSystem& whole, const Parameters& sub);
+    bool det_factors() const { return whole_.det_factors(); }
     IVector<2> value(const Box<2>& box) const override;
     IMatrix<2> jacobian(const Box<2>& box) const override;
     Reading read(const Box<2>& box) const;
+    LineReading read_lines(const Box<2>& box) const;
 
    private:
     const CuspSystem& whole_;
-    std::array<Interval, kParamCount> deviation_;
+    Deviations deviation_;
   };
 
  private:
@@ -56,11 +63,15 @@ class CuspSystem final : public SquareSystem<2> {
   Reading read_with(const Box<2>& box, At at) const;
   template <class At>
   IMatrix<2> jacobian_with(const Box<2>& box, At at) const;
+  template <class At>
+  LineReading lines_with(const Box<2>& box, At at) const;
 
   enum Poly { kF1, kF2, kJ11, kJ12, kJ21, kJ22, kSigma, kW1, kW2, kDf11, kDf12, kDf21, kDf22,
-              kRho2, kZ, kPx, kDpx, kDw2, kCount };
+              kRho2, kZ, kCount };
+  enum LinePoly { kPx, kDpx, kDw2 };
   TrigBundle bundle_;
-  std::array<Interval, kParamCount> centre_;
+  TrigBundle lines_;  // p_x, ∂p_x/∂θ3, ∂w2/∂θ2 (empty when det Df does not factor)
+  ParamBox params_;
   bool sigma_is_det_;  // σ = det Df (else σ = G, det Df = p_x·G)
 };
 

@@ -7,7 +7,14 @@ MapReadings::MapReadings(const KinematicMap& map)
             map.sigma(), map.dsigma(0), map.dsigma(1)}),
       cheap_({map.sigma(), map.f(0), map.f(1), map.df(0, 0), map.df(0, 1), map.df(1, 0), map.df(1, 1)}),
       axis_offset_({map.det_factors() ? map.axis2_offset(0) : TrigPoly()}),
-      sigma_is_det_(!map.det_factors()) {}
+      sigma_is_det_(!map.det_factors()),
+      params_(map.param_box()) {}
+
+namespace {
+Interval value_of(const TrigBundle& b, int poly, const Harmonics& h, const Deviations* deviation) {
+  return deviation ? b.value(poly, h, *deviation) : b.value(poly, h);
+}
+}  // namespace
 
 // det Df as the product of the enclosures of Df: often much tighter than the expanded
 // polynomial along the singular curve.
@@ -16,24 +23,24 @@ Interval MapReadings::narrowed_sigma(const Interval& sigma, const Interval& a, c
   return sigma_is_det_ ? narrower(sigma, a * d - b * c) : sigma;
 }
 
-MapReadings::Reading MapReadings::read(const Box<2>& theta) const {
+MapReadings::Reading MapReadings::read(const Box<2>& theta, const Deviations* dev) const {
   thread_local Harmonics h;
   evaluate_harmonics(all_.waves(), theta(0), theta(1), h);
+  auto at = [&](int k) { return value_of(all_, k, h, dev); };
   Reading r;
-  r.f = IVector<2>(all_.value(kRho2, h), all_.value(kZ, h));
-  r.df << all_.value(kDf11, h), all_.value(kDf12, h), all_.value(kDf21, h),
-      all_.value(kDf22, h);
-  r.sigma = narrowed_sigma(all_.value(kSigma, h), r.df(0, 0), r.df(0, 1), r.df(1, 0), r.df(1, 1));
-  r.dsigma = IVector<2>(all_.value(kDs2, h), all_.value(kDs3, h));
+  r.f = IVector<2>(at(kRho2), at(kZ));
+  r.df << at(kDf11), at(kDf12), at(kDf21), at(kDf22);
+  r.sigma = narrowed_sigma(at(kSigma), r.df(0, 0), r.df(0, 1), r.df(1, 0), r.df(1, 1));
+  r.dsigma = IVector<2>(at(kDs2), at(kDs3));
   return r;
 }
 
-void MapReadings::sigma_and_image(const Box<2>& theta, Interval& sigma, IVector<2>& f) const {
+void MapReadings::sigma_and_image(const Box<2>& theta, Interval& sigma, IVector<2>& f, const Deviations* dev) const {
   thread_local Harmonics h;
   evaluate_harmonics(cheap_.waves(), theta(0), theta(1), h);
-  sigma = narrowed_sigma(cheap_.value(0, h), cheap_.value(3, h), cheap_.value(4, h), cheap_.value(5, h),
-                         cheap_.value(6, h));
-  f = IVector<2>(cheap_.value(1, h), cheap_.value(2, h));
+  auto at = [&](int k) { return value_of(cheap_, k, h, dev); };
+  sigma = narrowed_sigma(at(0), at(3), at(4), at(5), at(6));
+  f = IVector<2>(at(1), at(2));
 }
 
 bool MapReadings::may_meet_line(const Box<2>& theta) const {

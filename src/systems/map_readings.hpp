@@ -17,10 +17,14 @@ class MapReadings {
     Interval sigma;
     IVector<2> dsigma;
   };
-  /// All quantities over the joint box θ.
-  Reading read(const Box<2>& theta) const;
+  /// All quantities over the joint box θ; with `deviation`, for the parameters of a
+  /// sub-box of the map's box only.
+  Reading read(const Box<2>& theta, const Deviations* deviation = nullptr) const;
   /// Only σ and f (the cheap pruning tests of the node search).
-  void sigma_and_image(const Box<2>& theta, Interval& sigma, IVector<2>& f) const;
+  void sigma_and_image(const Box<2>& theta, Interval& sigma, IVector<2>& f,
+                       const Deviations* deviation = nullptr) const;
+  /// The deviations of a sub-box of the map's parameter box.
+  Deviations deviations(const Parameters& sub) const { return deviations_of(params_, sub.values()); }
   /// θ may meet an internal-motion line, where det Df = p_x·σ vanishes and σ need not.
   bool may_meet_line(const Box<2>& theta) const;
 
@@ -30,6 +34,7 @@ class MapReadings {
   TrigBundle cheap_;  // σ, ρ², z, Df
   TrigBundle axis_offset_;  // p_x, when det Df = p_x·σ
   bool sigma_is_det_;  // σ = det Df (else σ = G, det Df = p_x·G)
+  ParamBox params_;
   Interval narrowed_sigma(const Interval& sigma, const Interval& a, const Interval& b, const Interval& c,
                           const Interval& d) const;
 };

@@ -15,8 +15,9 @@ IMatrix<4> PairSystem::jacobian(const Box<4>& box) const {
 }
 
 void PairSystem::evaluate(const Box<4>& box, IVector<4>* value, IMatrix<4>* jac) const {
-  const auto a = map_.read(Box<2>(box(0), box(1)));
-  const auto b = map_.read(Box<2>(box(2), box(3)));
+  const Deviations* dev = deviation_ ? &*deviation_ : nullptr;
+  const auto a = map_.read(Box<2>(box(0), box(1)), dev);
+  const auto b = map_.read(Box<2>(box(2), box(3)), dev);
   if (value) *value = IVector<4>(a.f(0) - b.f(0), a.f(1) - b.f(1), a.sigma, b.sigma);
   if (jac) {
     const Interval z(0.0);

@@ -5,6 +5,8 @@
 // prove that two certified node boxes (from different lifts of the torus) are one node.
 #pragma once
 
+#include <optional>
+
 #include "newton/square_system.hpp"
 #include "systems/map_readings.hpp"
 
@@ -13,6 +15,8 @@ namespace thom {
 class PairSystem final : public SquareSystem<4> {
  public:
   explicit PairSystem(const MapReadings& map) : map_(map) {}
+  /// The same system for a sub-box of the parameters (the map's deviations of it).
+  PairSystem(const MapReadings& map, const Deviations& deviation) : map_(map), deviation_(deviation) {}
   IVector<4> value(const Box<4>& box) const override;
   IMatrix<4> jacobian(const Box<4>& box) const override;
   /// Value and Jacobian from one reading of each point box (either may be null).
@@ -22,6 +26,7 @@ class PairSystem final : public SquareSystem<4> {
 
  private:
   const MapReadings& map_;
+  std::optional<Deviations> deviation_;
 };
 
 }  // namespace thom

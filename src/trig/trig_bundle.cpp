@@ -93,9 +93,15 @@ Interval TrigBundle::value(int poly, const Harmonics& h) const {
   return sum_layers(layers_[poly], h, [](const Layer& l) { return l.factor; });
 }
 
-Interval TrigBundle::value(int poly, const Harmonics& h, const std::array<Interval, kParamCount>& deviation) const {
-  return sum_layers(layers_[poly], h,
-                    [&](const Layer& l) { return l.parameter < 0 ? l.factor : deviation[l.parameter]; });
+Interval TrigBundle::value(int poly, const Harmonics& h, const Deviations& deviation) const {
+  return sum_layers(layers_[poly], h, [&](const Layer& l) { return factor(l, &deviation); });
+}
+
+Deviations deviations_of(const ParamBox& box, const std::array<Interval, kParamCount>& sub) {
+  UpwardRounding up;
+  Deviations d;
+  for (int i = 0; i < kParamCount; ++i) d[i] = sub[i] - box.centre[i];
+  return d;
 }
 
 }  // namespace thom

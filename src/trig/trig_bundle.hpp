@@ -18,6 +18,12 @@
 
 namespace thom {
 
+/// A sub-box of the parameters as its deviations from the centre of the box the
+/// polynomials were built on (the factors of their deviation layers).
+using Deviations = std::array<Interval, kParamCount>;
+/// The deviations of `sub` (inside `box`) from the centre of `box`.
+Deviations deviations_of(const ParamBox& box, const std::array<Interval, kParamCount>& sub);
+
 class TrigBundle {
  public:
   struct Entry {
@@ -43,7 +49,11 @@ class TrigBundle {
   /// The same over a sub-box of the parameters, given by its deviations from the centre
   /// (no rebuild: the deviation layers are linear in δ; the remainder layer, bounded
   /// over the whole box, still holds).
-  Interval value(int poly, const Harmonics& h, const std::array<Interval, kParamCount>& deviation) const;
+  Interval value(int poly, const Harmonics& h, const Deviations& deviation) const;
+  /// The factor of a layer: its own (the whole box), or the sub-box's deviation.
+  static Interval factor(const Layer& l, const Deviations* deviation) {
+    return deviation && l.parameter >= 0 ? (*deviation)[l.parameter] : l.factor;
+  }
 
  private:
   WaveSet waves_;

@@ -1,0 +1,82 @@
+// What the continuation searches (regularity_search.hpp, node_regularity.hpp) share.
+// Their boxes are (x, q): x the N variables of a square system, q the one or two wide
+// parameters of the cell (q2 = [0, 0] with one). A box that no test settles is
+// contracted by interval Newton over its parameter sub-box (no root for any of its
+// parameters outside N(x)), or bisected — parameters weighted against the variables —
+// and reported at the precision: there, for some parameter, a root may be singular and
+// the count may change (Undecided::Bifurcation).
+#pragma once
+
+#include <vector>
+
+#include "model/parameters.hpp"
+#include "newton/interval_newton.hpp"
+#include "search/records.hpp"
+#include "search/stats.hpp"
+
+namespace thom {
+
+/// Parameter widths count this much against variable widths when choosing the
+/// coordinate to bisect and at the precision. Measured on 0.1 × 0.1 cells of the (d3, d4)
+/// chart at r2 = 0.5 (cusps): 0.4 proves the same cells as 1 with 2-5× fewer boxes; 0.2
+/// and 0.1 prove fewer, 3 costs 3-4× more.
+constexpr double kParameterWeight = 0.4;
+
+/// Every matrix of `a` is nonsingular: with Y the Newton preconditioner (any nonsingular
+/// Y would do: Y·a regular ⇒ a regular), ‖I − Y·a‖∞ < 1 — or, in 2-D, det a ∌ 0 or
+/// det(Y·a) ∌ 0.
+template <int N>
+bool regular(const IMatrix<N>& a);
+
+/// The parameters of the cell with the swept ones (`swept`, q2 = −1 for one) taken from
+/// the last two coordinates of a continuation box.
+template <int M>
+Parameters parameters_at(const Parameters& cell, const std::array<int, 2>& swept, const Box<M>& b) {
+  Parameters p = cell;
+  p[swept[0]] = b(M - 2);
+  if (swept[1] >= 0) p[swept[1]] = b(M - 1);
+  return p;
+}
+
+/// The variables of a continuation box.
+template <int N>
+Box<N> variables_of(const Box<N + 2>& b) {
+  return b.template head<N>();
+}
+
+/// The tail of every continuation search's step, on a box that none of its tests
+/// settled: `sys` is the system on the box's parameter sub-box, `jac` its Jacobian.
+template <int N>
+void contract_or_bisect(const SquareSystem<N>& sys, const Box<N + 2>& b, const IMatrix<N>& jac, double precision,
+                        std::vector<Box<N + 2>>& children, std::vector<UndecidedBox<N>>& undecided, SearchStats& stats) {
+  const Box<N> x = variables_of<N>(b);
+  ++stats.newton_calls;
+  const NewtonResult<N> nr = newton_step<N>(sys, x, jac, NewtonOperator::HansenSengupta);
+  if (nr.verdict == NewtonVerdict::Empty) {
+    ++stats.excluded;
+    return;
+  }
+  Box<N + 2> y = b;
+  y.template head<N>() = nr.box;
+  if (max_width<N>(nr.box) < 0.5 * max_width<N>(x)) {
+    children.push_back(y);
+    return;
+  }
+  int cut = 0;
+  double widest = 0.0;
+  for (int i = 0; i < N + 2; ++i) {
+    const double w = width(y(i)) * (i < N ? 1.0 : kParameterWeight);
+    if (w > widest) cut = i, widest = w;
+  }
+  if (widest < precision) {
+    ++stats.indeterminate;
+    undecided.push_back({nr.box, Undecided::Bifurcation});
+    return;
+  }
+  ++stats.bisections;
+  const auto halves = bisect<N + 2>(y, cut);
+  children.push_back(halves.first);
+  children.push_back(halves.second);
+}
+
+}  // namespace thom

@@ -1,0 +1,87 @@
+// Node counts over a parameter box by continuation (continues regularity_search.hpp).
+//
+// Let J be the whole torus and P a box of parameters with no band set aside. The nodes
+// of p are the unordered pairs {a ≠ b} of points of {σ = 0} with f(a) = f(b), except the
+// pairs of two points of one internal-motion line (line_roots.hpp). Suppose
+//  (i)   the cusp count is proved by continuation (regularity_search.hpp), with
+//        {σ = 0} smooth (∇σ ≠ 0 on it) and never tangent to a line, for every p of P;
+//  (ii)  this search covers D × P (D the ball domain: pairs near the diagonal, r ≥ 0)
+//        with boxes each of which holds no root of the ball system B for any p, or has
+//        ∂B/∂(m, r, φ) nonsingular;
+//  (iii) the same for system (3) over the far pairs × P;
+//  (iv)  wherever the two points of a box may lie on one line, the roots there whose two
+//        points are on the line stay on it (σ_θ2 ≠ 0 at both, ∂p_x/∂θ3 ≠ 0).
+// Then the set N of pairs (node, p) is closed. A limit of nodes {a*, b*} with a* ≠ b* is a
+// root of (3) — a node, or two points of one line, but near such a root every root is
+// one (iv). With a* = b* the nodes collapse onto the diagonal: in ball coordinates they
+// tend to a root (m*, 0, φ*) of B, and by (i) m* is a cusp of p*, u(φ*) its kernel (σ = 0,
+// ∇σ ≠ 0, Df·u = 0, ∇σ·u = 0; not on a line, where {σ = 0} is never tangent). The cusp
+// continues, c(p) with its kernel direction, so (c(p), 0, φ(p)) is a root of B for p near
+// p*; B is regular there (ii): near (m*, 0, φ*) every root has r = 0 and no node can come
+// close. Every node is a regular root (ii, iii), so N is locally the graph of a
+// continuous node(p). N → P is a covering: every p of P has as many nodes as the centre,
+// whose nodes a point search proves. Regularity at one lift (m + 2πk, φ + π) of a pair is
+// regularity at all, so the domains' seams and the near/far overlap change nothing.
+// Boxes are (ball or pair coordinates, q1, q2), as in the cusp search.
+#pragma once
+
+#include <array>
+#include <vector>
+
+#include "model/parameters.hpp"
+#include "search/joint_domain.hpp"
+#include "search/records.hpp"
+#include "search/singular_cover.hpp"
+#include "search/stats.hpp"
+#include "systems/ball_system.hpp"
+#include "systems/cusp_system.hpp"
+#include "systems/map_readings.hpp"
+
+namespace thom {
+
+/// The systems of the whole parameter box that both searches read (on sub-boxes).
+struct CellSystems {
+  const CuspSystem& cusp;
+  const BallSystem& ball;
+  const MapReadings& readings;
+  const SingularCover& cover;
+  const JointDomain& domain;
+};
+
+/// (ii) and (iv) on (m2, m3, r, φ, q1, q2).
+class BallRegularityProblem {
+ public:
+  using BoxType = Box<6>;
+  BallRegularityProblem(const CellSystems& cell, const Parameters& params, std::array<int, 2> swept,
+                        double precision);
+  static Box<6> whole(const Box<4>& ball_domain, const Parameters& cell, std::array<int, 2> swept);
+  void process(const Box<6>& b, std::vector<Box<6>>& children, SearchStats& stats);
+  std::vector<UndecidedBox<4>> undecided;  // ball boxes
+
+ private:
+  CellSystems cell_;
+  const Parameters params_;
+  const std::array<int, 2> swept_;
+  const double precision_;
+};
+
+/// (iii) and (iv) on (θ2, θ3 of a, θ2, θ3 of b, q1, q2).
+class PairRegularityProblem {
+ public:
+  using BoxType = Box<6>;
+  PairRegularityProblem(const CellSystems& cell, const Parameters& params, std::array<int, 2> swept,
+                        double precision);
+  void process(const Box<6>& b, std::vector<Box<6>>& children, SearchStats& stats);
+  std::vector<UndecidedBox<4>> undecided;  // pair boxes
+
+ private:
+  CellSystems cell_;
+  const Parameters params_;
+  const std::array<int, 2> swept_;
+  const double precision_;
+};
+
+/// A box of the variables followed by the swept parameters' intervals of `cell`.
+Box<6> with_parameters(const Box<4>& x, const Parameters& cell, std::array<int, 2> swept);
+
+}  // namespace thom
