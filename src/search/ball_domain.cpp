@@ -5,20 +5,19 @@
 
 namespace thom {
 
-Box<4> BallDomain::box() {
+Box<4> BallDomain::box_covering(double d) {
   UpwardRounding up;
   const double p = hi(pi_interval()) + kMargin;
-  return Box<4>(Interval(-p, p), Interval(-p, p), Interval(kRMin, max_r()),
-                Interval(-kMargin, p));
+  return Box<4>(Interval(-p, p), Interval(-p, p), Interval(kRMin, max_r(d)), Interval(-kMargin, p));
 }
 
 double BallDomain::max_difference() { return 3.1415926535897936 + kMargin; }
 
 // |x+ − x−|² = 4r and max-norm ≤ δ ⇒ r ≤ δ²/2.
-double BallDomain::max_r() {
+double BallDomain::max_r(double d) {
   static_assert(kCovered > kNearPairs, "the ball and pair searches must overlap");
-  const double d = kCovered;
-  return 0.5 * d * d;
+  UpwardRounding up;
+  return hi(Interval(0.5) * sqr(Interval(d)));
 }
 
 }  // namespace thom

@@ -12,13 +12,16 @@ struct BallDomain {
   static constexpr double kMargin = 0.02;  // radians, on m, φ and the pair difference
   static constexpr double kRMin = -0.02;   // r0: keeps the cusps (r = 0) interior
 
-  static Box<4> box();
+  static Box<4> box() { return box_covering(kCovered); }
+  /// The same domain for every pair within max-norm distance d (the continuation
+  /// searches cover more of the pairs with the ball system: node_regularity.hpp).
+  static Box<4> box_covering(double d);
   /// Largest |x+ − x−| component kept: π + margin.
   static double max_difference();
   /// Every pair of the torus within this max-norm distance has a lift in box().
   static constexpr double kCovered = 0.55;
-  /// Largest r: every pair within kCovered (max norm) on the torus.
-  static double max_r();
+  /// Largest r: every pair within d (max norm) on the torus.
+  static double max_r(double d = kCovered);
 };
 
 }  // namespace thom

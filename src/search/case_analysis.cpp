@@ -104,7 +104,7 @@ std::vector<WorkItem> CaseAnalysis::initial_items(std::int32_t cell, std::uint64
     add_all(SearchKind::Pair, ordered(boxes));
     if (by_continuation()) {
       boxes.clear();
-      split_grid<6>(with_parameters(ball, parameters(), *swept_),
+      split_grid<6>(with_parameters(BallDomain::box_covering(kBallCoverage), parameters(), *swept_),
                     {ball_parts[0], ball_parts[1], ball_parts[2], ball_parts[3], 1, 1}, boxes);
       add_all(SearchKind::NodeRegular, boxes);
       boxes.clear();

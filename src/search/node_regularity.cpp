@@ -59,8 +59,8 @@ void PairRegularityProblem::process(const Box<6>& b, std::vector<Box<6>>& childr
   const Parameters p = parameters_at(params_, swept_, b);
   const Deviations dev = cell_.readings.deviations(p);
   const Box<4> x = variables_of<4>(b);
-  // Pairs within BallDomain::kCovered have a lift in the ball search's domain: its part.
-  if (pair_box_excluded(x, cell_.domain, cell_.cover, cell_.readings, &dev, BallDomain::kCovered)) {
+  // Pairs within kBallCoverage have a lift in the ball search's domain: its part.
+  if (pair_box_excluded(x, cell_.domain, cell_.cover, cell_.readings, &dev, kBallCoverage)) {
     ++stats.excluded;
     return;
   }

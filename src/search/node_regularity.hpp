@@ -48,7 +48,12 @@ struct CellSystems {
   const JointDomain& domain;
 };
 
-/// (ii) and (iv) on (m2, m3, r, φ, q1, q2).
+/// The continuation searches give the ball system every pair within this max-norm
+/// distance (the point searches: BallDomain::kCovered): near the diagonal, pairs on
+/// either side of a fold of the image are far better conditioned in ball coordinates.
+constexpr double kBallCoverage = 1.0;
+
+/// (ii) and (iv) on (m2, m3, r, φ, q1, q2), over BallDomain::box_covering(kBallCoverage).
 class BallRegularityProblem {
  public:
   using BoxType = Box<6>;
