@@ -18,6 +18,8 @@ add_library(thom_io STATIC
   decimal_order.cpp
   config_values.cpp
   job_config.cpp
+  dh_table.cpp
+  dh_section.cpp
   parameter_index.cpp
   h5_handle.cpp
   h5_table.cpp
@@ -30,3 +32,8 @@ add_library(thom_io STATIC
 # Headers are included as "io/<name>.hpp".
 target_include_directories(thom_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(thom_io PUBLIC thom_core PRIVATE thom_hdf5)
+
+# build/thom_dh: a [dh] table as thom's parameters, and a result in the table's joint variables.
+add_executable(thom_dh thom_dh.cpp)
+target_link_libraries(thom_dh PRIVATE thom_io)
+set_target_properties(thom_dh PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

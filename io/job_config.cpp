@@ -2,6 +2,7 @@
 
 #include <sys/stat.h>
 
+#include <algorithm>
 #include <array>
 #include <cctype>
 #include <cerrno>
@@ -101,16 +102,32 @@ void read_sweep(JobConfig& c, const ConfigSite& at, const std::string& v) {
   c.sweep.axes.push_back({p, r.range, r.cells});
 }
 
+// [dh] gives the robot: not together with [manipulator], nor with a sweep of thom's
+// parameters (their names would not be the table's).
+void apply_dh(JobConfig& c, DhConfig dh, int manipulator_line, std::array<bool, 7>& given) {
+  if (manipulator_line > 0)
+    throw ConfigError(c.path, std::max(manipulator_line, dh.line), manipulator_line > dh.line ? "[manipulator]" : "[dh]",
+                      "[manipulator] and [dh] both give the robot: use one of them");
+  if (!c.sweep.axes.empty())
+    throw ConfigError(c.path, dh.line, "[dh]",
+                      "a [sweep] of thom's parameters cannot be combined with [dh] (write the robot in [manipulator])");
+  c.manipulator = dh.conversion.parameters;
+  given.fill(true);
+  c.dh = std::move(dh);
+}
+
 }  // namespace
 
 JobConfig parse_config(const std::string& path, const std::string& text) {
   const IniDocument doc = read_ini(path, text);
-  int manipulator_line = 0;
+  int manipulator_line = 0, dh_line = 0;
+  std::vector<IniEntry> dh_entries;
   for (const IniSection& s : doc.sections) {
-    if (!listed(kSections, s.name))
+    if (!listed(kSections, s.name) && s.name != "dh")
       throw ConfigError(path, s.line, "[" + s.name + "]",
-                        "unknown section (expected [manipulator], [search], [output] or [sweep])");
+                        "unknown section (expected [manipulator], [search], [output], [sweep] or [dh])");
     if (s.name == "manipulator") manipulator_line = s.line;
+    if (s.name == "dh") dh_line = s.line;
   }
 
   JobConfig c;
@@ -129,10 +146,13 @@ JobConfig parse_config(const std::string& path, const std::string& text) {
       read_search(c, at, e.value);
     } else if (e.section == "output") {
       read_output(c, at, e.value);
+    } else if (e.section == "dh") {
+      dh_entries.push_back(e);
     } else {
       read_sweep(c, at, e.value);
     }
   }
+  if (dh_line > 0) apply_dh(c, read_dh_section(path, dh_line, dh_entries), manipulator_line, given);
   // A swept parameter takes its range from [sweep], whatever [manipulator] says.
   for (const SweepAxis& a : c.sweep.axes) {
     c.manipulator[a.parameter] = a.range;

@@ -3,10 +3,12 @@
 // naming the file, the line and the key.
 #pragma once
 
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
+#include "io/dh_section.hpp"
 #include "model/parameters.hpp"
 #include "search/settings.hpp"
 #include "search/sweep.hpp"
@@ -24,6 +26,7 @@ struct JobConfig {
   double checkpoint_seconds = 60.0;     // outstanding work saved at least this often
   SweepSpec sweep;
   int verify = 0;  // [sweep] verify: point designs solved in every proved sweep cell
+  std::optional<DhConfig> dh;  // [dh]: the robot as a DH table; `manipulator` is its conversion
 };
 
 /// "FILE:LINE: key 'KEY': MESSAGE" (line 0 when the whole file is at fault).

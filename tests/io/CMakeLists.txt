@@ -23,3 +23,9 @@ add_test(NAME io_check_layout
                  ${CMAKE_SOURCE_DIR}/io/FORMAT.md ${THOM_TEST_DATA}/paper_cases_reference.json
                  ${IO_SAMPLE_SWEEP} ${IO_SAMPLE_SINGLE})
 set_tests_properties(io_check_layout PROPERTIES FIXTURES_REQUIRED io_layout_files)
+
+# [dh]: Denavit–Hartenberg tables converted to thom's parameters; round trips, the tip
+# against 4×4 matrices and the oracle's chain (tests/reference), errors.
+thom_add_gtest(test_io_dh_table SOURCES test_dh_table.cpp LIBS thom_io thom_io_test_support thom_reference)
+target_include_directories(test_io_dh_table PRIVATE ${PROJECT_SOURCE_DIR}/tests/random)
+target_compile_definitions(test_io_dh_table PRIVATE THOM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
