@@ -53,7 +53,9 @@ TEST(RandomDesigns, FollowTheDocumentedDistribution) {
         expect_grid(d.beta3, -1.2, 1.2, "beta3");
         // β3 = 0 exactly only with r3 = 0 (the internal-motion structure): a random β3
         // is never 0 on the grid except by a 1-in-24001 chance.
-        if (d.beta3 == "0") EXPECT_EQ(d.r3, "0") << d.describe();
+        if (d.beta3 == "0") {
+          EXPECT_EQ(d.r3, "0") << d.describe();
+        }
       }
       if (d.r3 == "0") ++r3_zero;
       seen.insert(d.describe());

@@ -12,3 +12,6 @@ thom_add_gtest(test_solver_continuation SOURCES test_continuation.cpp LIBS thom_
 thom_add_gtest(test_solver_internal_motion SOURCES test_internal_motion_cells.cpp LIBS thom_solver_checks)
 thom_add_gtest(test_solver_line_roots SOURCES test_line_roots.cpp LIBS thom_solver_checks)
 thom_add_gtest(test_solver_singular_set SOURCES test_singular_set.cpp LIBS thom_solver_checks)
+# Random robots (tests/random) against the oracle's census: counts and enclosures.
+thom_add_gtest(test_solver_random_robots SOURCES test_random_robots.cpp LIBS thom_solver_checks)
+target_include_directories(test_solver_random_robots PRIVATE ${PROJECT_SOURCE_DIR}/tests/random)
