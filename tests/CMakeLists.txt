@@ -13,11 +13,18 @@ function(thom_add_gtest name)
   add_executable(${name} ${T_SOURCES} ${T_UNPARSED_ARGUMENTS})
   target_link_libraries(${name} PRIVATE thom_core GTest::gtest_main ${T_LIBS})
   target_compile_definitions(${name} PRIVATE THOM_TEST_DATA="${THOM_TEST_DATA}")
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+  # NO_PRETTY_VALUES: a parameterised test is named by its name generator alone
+  # (Suite/Test.Name/a), never followed by the printed parameter (which, without a PrintTo,
+  # is a dump of the struct's bytes that differs between builds).
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES)
 endfunction()
 
-foreach(area arith io driver reference solver analysis slurm integration bench)
+foreach(area arith io driver reference solver analysis slurm integration fuzz bench)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
     add_subdirectory(${area})
   endif()
 endforeach()
+
+# Every test name short, printable and stable: no parameter dump (see above).
+add_test(NAME ctest_names COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_test_names.py
+                                  ${CMAKE_CTEST_COMMAND} ${CMAKE_BINARY_DIR})

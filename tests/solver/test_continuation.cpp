@@ -38,6 +38,8 @@ struct Cell {
   std::string r3 = "0";
   double precision = 1e-2;  // of the regularity search
 };
+// Printed by GoogleTest (test logs, test lists): the name, not the struct's bytes.
+void PrintTo(const Cell& c, std::ostream* os) { *os << c.name; }
 
 std::string exact(double v) {  // every digit of a double (the oracle parses it exactly)
   char buf[80];

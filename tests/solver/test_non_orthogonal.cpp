@@ -18,6 +18,8 @@ struct Design {
   reference::Design design;
   std::size_t cusps, nodes;  // the oracle's census
 };
+// Printed by GoogleTest (test logs, test lists): the name, not the struct's bytes.
+void PrintTo(const Design& d, std::ostream* os) { *os << d.name; }
 
 reference::Design make(const char* d2, const char* d3, const char* d4, const char* r2,
                        const char* r3, const char* beta2, const char* beta3) {

@@ -24,6 +24,8 @@ struct TableRow {
   std::size_t cusps, nodes;
   double cusp_precision;
 };
+// Printed by GoogleTest (test logs, test lists): the case, not the struct's bytes.
+void PrintTo(const TableRow& r, std::ostream* os) { *os << r.name; }
 
 class PaperCase : public ::testing::TestWithParam<TableRow> {};
 
