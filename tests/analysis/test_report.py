@@ -4,6 +4,7 @@ holds, the tables give the file's numbers, and bad files give one line and exit 
 import csv
 import os
 import shutil
+import subprocess
 import sys
 
 import h5py
@@ -171,3 +172,21 @@ def test_bad_files_give_one_line_and_exit_2(files):
         assert len(lines) == 1 and "Traceback" not in r.stderr, (kind, r.stderr)
         assert path in lines[0], (kind, lines[0])
         assert not os.path.exists(out) or not os.listdir(out), kind
+
+
+def test_module_entry_point_and_its_readme(files, reports):
+    """`python3 -m thom_analysis` is thom_report; the README thom_report names exists."""
+    analysis = os.path.dirname(os.path.realpath(runs.THOM_REPORT))
+    readme = os.path.join(analysis, "README.md")
+    assert "analysis/README.md" in open(runs.THOM_REPORT).read() and os.path.isfile(readme)
+    assert "python3 -m thom_analysis" in open(readme).read()
+    env = dict(os.environ, PYTHONPATH=analysis)
+    out = os.path.join(runs.WORK, "module_e")
+    shutil.rmtree(out, ignore_errors=True)
+    r = subprocess.run(["/usr/bin/python3", "-m", "thom_analysis", files["e"], "-o", out], capture_output=True,
+                       text=True, timeout=120, env=env)
+    assert r.returncode == 0, r.stderr
+    assert sorted(os.listdir(out)) == sorted(os.listdir(reports["e"]))
+    r = subprocess.run(["/usr/bin/python3", "-m", "thom_analysis", os.path.join(runs.WORK, "absent.h5")],
+                       capture_output=True, text=True, timeout=60, env=env)
+    assert r.returncode == 2 and len(r.stderr.strip().splitlines()) == 1, r.stderr
