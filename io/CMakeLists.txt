@@ -25,6 +25,11 @@ add_library(thom_io STATIC
   result_writer.cpp
   result_reader.cpp
   check_writable.cpp
+  output_guard.cpp
+  message_text.cpp
+  sha256.cpp
+  h5_digest.cpp
+  stored_config.cpp
   minibex.cpp
 )
 # Headers are included as "io/<name>.hpp".

@@ -27,6 +27,7 @@ class WriteError : public std::runtime_error {
 
 template <class T>
 struct Table {
+  using value_type = T;
   std::vector<hsize_t> row_shape;  // dimensions after the first
   std::vector<T> values;           // row-major
 

@@ -5,6 +5,7 @@
 #include <utility>
 
 #include "io/job_config.hpp"
+#include "io/message_text.hpp"
 
 namespace thom {
 namespace {
@@ -27,9 +28,47 @@ std::string strip_comment(const std::string& line) {
   return line;
 }
 
+// The text must be UTF-8 without NUL bytes (the result file stores it as a UTF-8
+// string): a UTF-16 or binary file is refused at the first byte that shows it.
+void check_text(const std::string& file, const std::string& text) {
+  if (text.rfind("\xFF\xFE", 0) == 0 || text.rfind("\xFE\xFF", 0) == 0)
+    throw ConfigError(file, 1, "", "UTF-16 text: save the config as UTF-8 (or plain ASCII)");
+  int line = 1;
+  std::size_t column = 1;
+  for (std::size_t i = 0; i < text.size(); ++i, ++column) {
+    const auto c = static_cast<unsigned char>(text[i]);
+    if (c == '\n') {
+      ++line;
+      column = 0;
+      continue;
+    }
+    if (c == 0)
+      throw ConfigError(file, line, "", "a NUL byte at column " + std::to_string(column) +
+                                            ": not a text file (UTF-16?)");
+    if (c < 0x80) continue;
+    // A UTF-8 sequence: a lead byte, then 1 to 3 continuation bytes, shortest form.
+    const int more = c >= 0xC2 && c <= 0xDF ? 1 : c >= 0xE0 && c <= 0xEF ? 2 : c >= 0xF0 && c <= 0xF4 ? 3 : -1;
+    bool ok = more > 0 && i + more < text.size();
+    for (int k = 1; ok && k <= more; ++k)
+      ok = i + k < text.size() && (static_cast<unsigned char>(text[i + k]) & 0xC0) == 0x80;
+    if (ok && more == 2) {
+      const auto c1 = static_cast<unsigned char>(text[i + 1]);
+      ok = !(c == 0xE0 && c1 < 0xA0) && !(c == 0xED && c1 > 0x9F);  // overlong, surrogates
+    } else if (ok && more == 3) {
+      const auto c1 = static_cast<unsigned char>(text[i + 1]);
+      ok = !(c == 0xF0 && c1 < 0x90) && !(c == 0xF4 && c1 > 0x8F);
+    }
+    if (!ok)
+      throw ConfigError(file, line, "", "not UTF-8 text (byte " + excerpt(text.substr(i, 1)) + " at column " +
+                                            std::to_string(column) + ")");
+    i += more;
+  }
+}
+
 }  // namespace
 
 IniDocument read_ini(const std::string& file, const std::string& text) {
+  check_text(file, text);
   IniDocument doc;
   std::map<std::pair<std::string, std::string>, int> first_line;  // (section, key) -> line
   std::map<std::string, bool> seen_section;

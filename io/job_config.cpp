@@ -4,14 +4,17 @@
 
 #include <array>
 #include <cctype>
+#include <cstdint>
+#include <cstdio>
+#include <map>
 #include <cerrno>
 #include <cstring>
 #include <fstream>
-#include <sstream>
 
 #include "arith/decimal.hpp"
 #include "io/config_values.hpp"
 #include "io/ini_reader.hpp"
+#include "io/message_text.hpp"
 #include "io/parameter_index.hpp"
 
 namespace thom {
@@ -23,6 +26,10 @@ constexpr std::array<const char*, 9> kSearchKeys = {
     "newton", "cusps", "nodes", "singular_set_precision"};
 constexpr std::array<const char*, 3> kOutputKeys = {"file", "flush_seconds", "checkpoint_seconds"};
 constexpr int kRequired = 4;  // d2, d3, d4, r2 (the first four of Parameters::kNames)
+constexpr int kMaxRefineDepth = 20;
+constexpr int kMaxVerify = 1000;
+constexpr double kMaxAngle = 6.283185307179586;  // 2π, rounded down
+constexpr double kMaxLength = 1e6;
 
 template <std::size_t N>
 bool listed(const std::array<const char*, N>& names, const std::string& s) {
@@ -61,7 +68,7 @@ Interval default_joint_range() {
 NewtonOperator read_newton(const ConfigSite& at, const std::string& v) {
   if (v == "hansen-sengupta") return NewtonOperator::HansenSengupta;
   if (v == "krawczyk") return NewtonOperator::Krawczyk;
-  at.fail("expected 'hansen-sengupta' or 'krawczyk', got '" + v + "'");
+  at.fail("expected 'hansen-sengupta' or 'krawczyk', got '" + excerpt(v) + "'");
 }
 
 void read_search(JobConfig& c, const ConfigSite& at, const std::string& v) {
@@ -86,19 +93,90 @@ void read_output(JobConfig& c, const ConfigSite& at, const std::string& v) {
   else unknown_key(at, "output");
 }
 
+// What a parameter may be (io/FORMAT.md, "Parameters"), for every robot of its interval.
+// d2, d3, d4 are distances between joint axes along their common normal: > 0. A
+// negative one is the same mechanism written with the normal reversed (its equivalent
+// with |d| is given), a zero one a robot whose singular set is not a curve.
+void check_parameter(const ConfigSite& at, int p, const Interval& x, const std::string& v) {
+  static const char* const kNegative[3] = {
+      "d2 < 0 is the robot with |d2|, beta2 -> pi - beta2 and theta2 + pi",
+      "d3 < 0 is the robot with |d3|, beta3 -> pi - beta3, theta2 + pi and theta3 + pi",
+      "d4 < 0 is the robot with |d4| and theta3 + pi"};
+  static const char* const kZero[3] = {
+      "at d2 = 0 joint axes 1 and 2 intersect and whole circles theta3 = const are singular",
+      "at d3 = 0 joint axes 2 and 3 intersect and the tip meets axis 2 on whole lines of joint space",
+      "at d4 = 0 the tip lies on joint axis 3, which then does not move it (det Df = 0 everywhere)"};
+  const std::string value = "'" + excerpt(v) + "'";
+  if (p <= 2 && lo(x) < 0.0)
+    at.fail("a length between joint axes must be > 0, got " + value + " (" + kNegative[p] + ": see io/FORMAT.md, Parameters)");
+  if (p <= 2 && !(lo(x) > 0.0))
+    at.fail("a length between joint axes must be > 0, got " + value + ": " + kZero[p] +
+            ", cusps and nodes are not isolated there (io/FORMAT.md, Parameters)");
+  if (p >= 5 && !(lo(x) >= -kMaxAngle && hi(x) <= kMaxAngle))
+    at.fail("an angle in radians must lie in [-2*pi, 2*pi], got " + value);
+  if (!(lo(x) >= -kMaxLength && hi(x) <= kMaxLength))
+    at.fail("a length must lie in [-1e6, 1e6], got " + value + " (only ratios matter: scale the robot)");
+}
+
 void read_sweep(JobConfig& c, const ConfigSite& at, const std::string& v) {
   if (at.key == "refine_depth") {
     c.sweep.refine_depth = read_integer(at, v, 0);
+    if (c.sweep.refine_depth > kMaxRefineDepth)
+      at.fail("at most " + std::to_string(kMaxRefineDepth) + ", got " + excerpt(v) +
+              " (each level may split every cell not proved into 2^P cells)");
     return;
   }
   if (at.key == "verify") {
     c.verify = read_integer(at, v, 0);
+    if (c.verify > kMaxVerify)
+      at.fail("at most " + std::to_string(kMaxVerify) + " designs per proved cell, got " + excerpt(v));
     return;
   }
   const int p = parameter_index(at.key);
   if (p < 0) unknown_key(at, "sweep");
   const SweepRange r = read_sweep_range(at, v);
+  check_parameter(at, p, r.range, v);
   c.sweep.axes.push_back({p, r.range, r.cells});
+}
+
+// Checks that need several keys: a precision no smaller than the joint box decides
+// nothing, a grid must fit the file's 32-bit cell index.
+void check_together(const JobConfig& c, const std::string& path, const std::map<std::string, int>& line_of) {
+  auto line = [&](const std::string& key, const std::string& fallback) {
+    const auto it = line_of.find(key);
+    if (it != line_of.end()) return std::make_pair(it->second, key.substr(key.find('.') + 1));
+    const auto jt = line_of.find(fallback);
+    return std::make_pair(jt == line_of.end() ? 0 : jt->second, fallback.substr(fallback.find('.') + 1));
+  };
+  const double w2 = hi(c.search.theta2) - lo(c.search.theta2), w3 = hi(c.search.theta3) - lo(c.search.theta3);
+  const double joint = std::min(w2, w3);
+  const auto narrow = line_of.count("search.theta2") && w2 <= w3 ? "search.theta2" : "search.theta3";
+  auto too_coarse = [&](const char* key, double precision, double limit, const char* what) {
+    if (!(precision < limit)) {
+      const auto [l, k] = line(key, narrow);
+      char buf[160];
+      std::snprintf(buf, sizeof buf, "%s %.6g is not smaller than %s (%.6g): nothing could be decided", key + 7,
+                    precision, what, limit);
+      throw ConfigError(path, l, k, buf);
+    }
+  };
+  if (!c.search.search_cusps && !c.search.search_nodes) {
+    const auto [l, k] = line_of.at("search.cusps") > line_of.at("search.nodes") ? line("search.cusps", "")
+                                                                                 : line("search.nodes", "");
+    throw ConfigError(path, l, k, "cusps = no and nodes = no: there is nothing to search");
+  }
+  too_coarse("search.cusp_precision", c.search.cusp_precision, joint, "the joint box");
+  too_coarse("search.node_precision", c.search.node_precision, joint, "the joint box");
+  if (c.search.band_width > 0.0) too_coarse("search.band_width", c.search.band_width, w3, "the theta3 range");
+  if (c.singular_set_precision > 0.0)
+    too_coarse("search.singular_set_precision", c.singular_set_precision, 6.283185307179586, "the torus (2*pi)");
+  if (c.sweep.active() && sweep_cell_count(c.sweep) > static_cast<std::uint64_t>(INT32_MAX)) {
+    const std::string last = "sweep." + std::string(Parameters::kNames[c.sweep.axes.back().parameter]);
+    const auto [l, k] = line(last, last);
+    throw ConfigError(path, l, k,
+                      "the sweep grid has " + std::to_string(sweep_cell_count(c.sweep)) +
+                          " cells, more than 2147483647 (the result file numbers cells with 32 bits)");
+  }
 }
 
 }  // namespace
@@ -118,12 +196,15 @@ JobConfig parse_config(const std::string& path, const std::string& text) {
   c.text = text;
   c.search.theta2 = c.search.theta3 = default_joint_range();
   std::array<bool, 7> given{};
+  std::map<std::string, int> line_of;  // "section.key" -> line
   for (const IniEntry& e : doc.entries) {
     const ConfigSite at{path, e.line, e.key};
+    line_of[e.section + "." + e.key] = e.line;
     if (e.section == "manipulator") {
       const int p = parameter_index(e.key);
       if (p < 0) unknown_key(at, e.section);
       c.manipulator[p] = read_number_or_interval(at, e.value);
+      check_parameter(at, p, c.manipulator[p], e.value);
       given[p] = true;
     } else if (e.section == "search") {
       read_search(c, at, e.value);
@@ -142,6 +223,7 @@ JobConfig parse_config(const std::string& path, const std::string& text) {
     if (!given[p])
       throw ConfigError(path, manipulator_line, std::string(Parameters::kNames[p]),
                         "missing (required in [manipulator])");
+  check_together(c, path, line_of);
   return c;
 }
 
@@ -150,12 +232,18 @@ JobConfig load_config(const std::string& path) {
   if (::stat(path.c_str(), &st) != 0)
     throw ConfigError(path, 0, "", std::string("cannot read: ") + std::strerror(errno));
   if (S_ISDIR(st.st_mode)) throw ConfigError(path, 0, "", "cannot read: is a directory");
+  // A FIFO would block, a device (/dev/zero) never end: only regular files, read with a bound.
+  if (!S_ISREG(st.st_mode)) throw ConfigError(path, 0, "", "cannot read: not a regular file (a FIFO or a device?)");
+  constexpr std::size_t kMaxBytes = std::size_t{1} << 20;
   std::ifstream in(path, std::ios::binary);
   if (!in) throw ConfigError(path, 0, "", std::string("cannot read: ") + std::strerror(errno));
-  std::ostringstream text;
-  text << in.rdbuf();
+  std::string text(kMaxBytes + 1, '\0');
+  in.read(text.data(), static_cast<std::streamsize>(text.size()));
   if (in.bad()) throw ConfigError(path, 0, "", "cannot read: read error");
-  return parse_config(path, text.str());
+  text.resize(static_cast<std::size_t>(in.gcount()));
+  if (text.size() > kMaxBytes)
+    throw ConfigError(path, 0, "", "too large for a config (more than 1 MiB): not a thom config?");
+  return parse_config(path, text);
 }
 
 }  // namespace thom

@@ -1,6 +1,5 @@
 #include "io/result_layout.hpp"
 
-#include <initializer_list>
 
 namespace thom {
 namespace {
@@ -37,11 +36,6 @@ SearchStats stats_at(const std::uint64_t* p) {
   return s;
 }
 
-void same_rows(const std::string& group, std::initializer_list<std::size_t> rows) {
-  for (const std::size_t r : rows)
-    if (r != *rows.begin()) throw h5::LayoutError("the datasets of '" + group + "' have different lengths");
-}
-
 Undecided reason_at(const std::string& path, std::int8_t r) {
   if (r < 0 || r > static_cast<int>(Undecided::InternalMotion)) throw h5::LayoutError("'" + path + "' holds an unknown reason " + std::to_string(r));
   return static_cast<Undecided>(r);
@@ -60,19 +54,6 @@ void CuspColumns::add(const CuspRecord& c, std::int32_t in_cell) {
 CuspRecord CuspColumns::at(std::size_t i) const {
   return {box_at<2>(unique.row(i)), box_at<2>(joint.row(i)), box_at<2>(workspace.row(i))};
 }
-void CuspColumns::write(hid_t f, const std::string& g) const {
-  h5::write_table(f, g + "/joint", joint);
-  h5::write_table(f, g + "/unique", unique);
-  h5::write_table(f, g + "/workspace", workspace);
-  h5::write_table(f, g + "/cell", cell);
-}
-void CuspColumns::read(hid_t f, const std::string& g) {
-  joint = h5::read_table<double>(f, g + "/joint", {2, 2});
-  unique = h5::read_table<double>(f, g + "/unique", {2, 2});
-  workspace = h5::read_table<double>(f, g + "/workspace", {2, 2});
-  cell = h5::read_table<std::int32_t>(f, g + "/cell", {});
-  same_rows(g, {joint.rows(), unique.rows(), workspace.rows(), cell.rows()});
-}
 
 // ---- nodes
 
@@ -90,22 +71,6 @@ NodeRecord NodeColumns::at(std::size_t i) const {
   return {box_at<2>(joint.row(i)), box_at<2>(joint.row(i) + 4), box_at<2>(workspace.row(i)),
           box_at<4>(ball.row(i)), proof.values[i] == 1};
 }
-void NodeColumns::write(hid_t f, const std::string& g) const {
-  h5::write_table(f, g + "/joint", joint);
-  h5::write_table(f, g + "/workspace", workspace);
-  h5::write_table(f, g + "/ball", ball);
-  h5::write_table(f, g + "/proof", proof);
-  h5::write_attribute(f, g + "/proof", "meaning", kProofMeaning);
-  h5::write_table(f, g + "/cell", cell);
-}
-void NodeColumns::read(hid_t f, const std::string& g) {
-  joint = h5::read_table<double>(f, g + "/joint", {2, 2, 2});
-  workspace = h5::read_table<double>(f, g + "/workspace", {2, 2});
-  ball = h5::read_table<double>(f, g + "/ball", {4, 2});
-  proof = h5::read_table<std::int8_t>(f, g + "/proof", {});
-  cell = h5::read_table<std::int32_t>(f, g + "/cell", {});
-  same_rows(g, {joint.rows(), workspace.rows(), ball.rows(), proof.rows(), cell.rows()});
-}
 
 // ---- ball roots
 
@@ -115,74 +80,21 @@ void BallRootColumns::add(const BallRoot& b, std::int32_t in_cell) {
   put_value(cell, in_cell);
 }
 BallRoot BallRootColumns::at(std::size_t i) const { return {box_at<4>(unique.row(i)), box_at<4>(tight.row(i))}; }
-void BallRootColumns::write(hid_t f, const std::string& g) const {
-  h5::write_table(f, g + "/unique", unique);
-  h5::write_table(f, g + "/tight", tight);
-  h5::write_table(f, g + "/cell", cell);
-}
-void BallRootColumns::read(hid_t f, const std::string& g) {
-  unique = h5::read_table<double>(f, g + "/unique", {4, 2});
-  tight = h5::read_table<double>(f, g + "/tight", {4, 2});
-  cell = h5::read_table<std::int32_t>(f, g + "/cell", {});
-  same_rows(g, {unique.rows(), tight.rows(), cell.rows()});
-}
 
 // ---- undecided boxes
 
-void UndecidedColumns::add(const UndecidedBox<2>& u, std::int32_t in_cell) {
-  put<2>(cusp, u.box);
-  put_value(cusp_reason, static_cast<int>(u.why));
-  put_value(cusp_cell, in_cell);
+template <int N>
+void UndecidedKind<N>::add(const UndecidedBox<N>& u, std::int32_t in_cell) {
+  put<N>(box, u.box);
+  put_value(reason, static_cast<int>(u.why));
+  put_value(cell, in_cell);
 }
-void UndecidedColumns::add(const UndecidedBox<4>& u, std::int32_t in_cell) {
-  put<4>(node, u.box);
-  put_value(node_reason, static_cast<int>(u.why));
-  put_value(node_cell, in_cell);
+template <int N>
+UndecidedBox<N> UndecidedKind<N>::at(std::size_t i) const {
+  return {box_at<N>(box.row(i)), reason_at(std::string(name) + "_reason", reason.values[i])};
 }
-void UndecidedColumns::add_pair(const UndecidedBox<4>& u, std::int32_t in_cell) {
-  put<4>(pair, u.box);
-  put_value(pair_reason, static_cast<int>(u.why));
-  put_value(pair_cell, in_cell);
-}
-UndecidedBox<4> UndecidedColumns::pair_at(std::size_t i) const {
-  return {box_at<4>(pair.row(i)), reason_at("pair_reason", pair_reason.values[i])};
-}
-UndecidedBox<2> UndecidedColumns::cusp_at(std::size_t i) const {
-  return {box_at<2>(cusp.row(i)), reason_at("cusp_reason", cusp_reason.values[i])};
-}
-UndecidedBox<4> UndecidedColumns::node_at(std::size_t i) const {
-  return {box_at<4>(node.row(i)), reason_at("node_reason", node_reason.values[i])};
-}
-void UndecidedColumns::write(hid_t f, const std::string& g) const {
-  h5::write_table(f, g + "/cusp", cusp);
-  h5::write_table(f, g + "/cusp_reason", cusp_reason);
-  h5::write_table(f, g + "/cusp_cell", cusp_cell);
-  h5::write_table(f, g + "/node", node);
-  h5::write_table(f, g + "/node_reason", node_reason);
-  h5::write_table(f, g + "/node_cell", node_cell);
-  h5::write_table(f, g + "/pair", pair);
-  h5::write_table(f, g + "/pair_reason", pair_reason);
-  h5::write_table(f, g + "/pair_cell", pair_cell);
-  h5::write_attribute(f, g + "/cusp_reason", "meaning", kReasonMeaning);
-  h5::write_attribute(f, g + "/node_reason", "meaning", kReasonMeaning);
-  h5::write_attribute(f, g + "/pair_reason", "meaning", kReasonMeaning);
-  h5::write_attribute(f, g + "/node", "coordinates", kBallCoordinates);
-  h5::write_attribute(f, g + "/pair", "coordinates", kPairCoordinates);
-}
-void UndecidedColumns::read(hid_t f, const std::string& g) {
-  cusp = h5::read_table<double>(f, g + "/cusp", {2, 2});
-  cusp_reason = h5::read_table<std::int8_t>(f, g + "/cusp_reason", {});
-  cusp_cell = h5::read_table<std::int32_t>(f, g + "/cusp_cell", {});
-  node = h5::read_table<double>(f, g + "/node", {4, 2});
-  node_reason = h5::read_table<std::int8_t>(f, g + "/node_reason", {});
-  node_cell = h5::read_table<std::int32_t>(f, g + "/node_cell", {});
-  pair = h5::read_table<double>(f, g + "/pair", {4, 2});
-  pair_reason = h5::read_table<std::int8_t>(f, g + "/pair_reason", {});
-  pair_cell = h5::read_table<std::int32_t>(f, g + "/pair_cell", {});
-  same_rows(g + " (cusp)", {cusp.rows(), cusp_reason.rows(), cusp_cell.rows()});
-  same_rows(g + " (node)", {node.rows(), node_reason.rows(), node_cell.rows()});
-  same_rows(g + " (pair)", {pair.rows(), pair_reason.rows(), pair_cell.rows()});
-}
+template struct UndecidedKind<2>;
+template struct UndecidedKind<4>;
 
 // ---- internal motion
 
@@ -196,21 +108,6 @@ void InternalMotionColumns::add(const Interval& theta2, const Interval& band, co
 }
 Interval InternalMotionColumns::band_at(std::size_t i) const { return interval_at(joint.row(i) + 2); }
 Interval InternalMotionColumns::line_at(std::size_t i) const { return interval_at(line.row(i)); }
-void InternalMotionColumns::write(hid_t f, const std::string& g) const {
-  h5::write_table(f, g + "/joint", joint);
-  h5::write_table(f, g + "/line", line);
-  h5::write_table(f, g + "/set_aside", set_aside);
-  h5::write_table(f, g + "/cell", cell);
-  h5::write_attribute(f, g + "/set_aside", "meaning",
-                      "1: the band was left out of the searches and reported undecided; 0: the band is the line, searched through");
-}
-void InternalMotionColumns::read(hid_t f, const std::string& g) {
-  joint = h5::read_table<double>(f, g + "/joint", {2, 2});
-  line = h5::read_table<double>(f, g + "/line", {2});
-  set_aside = h5::read_table<std::int8_t>(f, g + "/set_aside", {});
-  cell = h5::read_table<std::int32_t>(f, g + "/cell", {});
-  same_rows(g, {joint.rows(), line.rows(), set_aside.rows(), cell.rows()});
-}
 
 // ---- singular set
 
@@ -220,17 +117,6 @@ void SingularSetColumns::add(const Box<2>& joint_box, const Box<2>& image, std::
   put_value(cell, in_cell);
 }
 Box<2> SingularSetColumns::joint_at(std::size_t i) const { return box_at<2>(joint.row(i)); }
-void SingularSetColumns::write(hid_t f, const std::string& g) const {
-  h5::write_table(f, g + "/joint", joint);
-  h5::write_table(f, g + "/workspace", workspace);
-  h5::write_table(f, g + "/cell", cell);
-}
-void SingularSetColumns::read(hid_t f, const std::string& g) {
-  joint = h5::read_table<double>(f, g + "/joint", {2, 2});
-  workspace = h5::read_table<double>(f, g + "/workspace", {2, 2});
-  cell = h5::read_table<std::int32_t>(f, g + "/cell", {});
-  same_rows(g, {joint.rows(), workspace.rows(), cell.rows()});
-}
 
 // ---- cells
 
@@ -279,56 +165,17 @@ CellState CellColumns::at(std::size_t i) const {
   c.report.node_stats = stats_at(node_stats.row(i));
   return c;
 }
-void CellColumns::write(hid_t f, const std::string& g) const {
-  h5::write_table(f, g + "/params", params);
-  h5::write_table(f, g + "/seconds", seconds);
-  h5::write_table(f, g + "/search_seconds", search_seconds);
-  h5::write_table(f, g + "/parent", parent);
-  h5::write_table(f, g + "/depth", depth);
-  h5::write_table(f, g + "/ball_roots_at_cusps", ball_roots_at_cusps);
-  h5::write_table(f, g + "/cusps_without_ball_root", cusps_without_ball_root);
-  h5::write_table(f, g + "/status", status);
-  h5::write_table(f, g + "/complete", complete);
-  h5::write_table(f, g + "/searched", searched);
-  h5::write_table(f, g + "/role", role);
-  h5::write_table(f, g + "/verifies", verifies);
-  h5::write_table(f, g + "/sample", sample);
-  h5::write_table(f, g + "/cusp_stats", cusp_stats);
-  h5::write_table(f, g + "/node_stats", node_stats);
-  h5::write_attribute(f, g + "/params", "names", kParameterNames);
-  h5::write_attribute(f, g + "/status", "meaning", kStatusMeaning);
-  h5::write_attribute(f, g + "/role", "meaning", kRoleMeaning);
-  h5::write_attribute(f, g + "/cusp_stats", "columns", kStatsColumns);
-  h5::write_attribute(f, g + "/node_stats", "columns", kStatsColumns);
-  h5::write_attribute(f, g + "/searched", "columns", "cusps,nodes");
-  h5::write_attribute(f, g + "/searched", "meaning", "0 not searched, 1 searched, 2 cusps by continuation (boxes of the centre)");
-  h5::write_attribute(f, g + "/search_seconds", "columns", "cusps,nodes");
-}
-void CellColumns::read(hid_t f, const std::string& g) {
-  params = h5::read_table<double>(f, g + "/params", {7, 2});
-  seconds = h5::read_table<double>(f, g + "/seconds", {});
-  search_seconds = h5::read_table<double>(f, g + "/search_seconds", {2});
-  parent = h5::read_table<std::int32_t>(f, g + "/parent", {});
-  depth = h5::read_table<std::int32_t>(f, g + "/depth", {});
-  ball_roots_at_cusps = h5::read_table<std::int32_t>(f, g + "/ball_roots_at_cusps", {});
-  cusps_without_ball_root = h5::read_table<std::int32_t>(f, g + "/cusps_without_ball_root", {});
-  status = h5::read_table<std::int8_t>(f, g + "/status", {});
-  complete = h5::read_table<std::int8_t>(f, g + "/complete", {});
-  searched = h5::read_table<std::int8_t>(f, g + "/searched", {2});
-  role = h5::read_table<std::int8_t>(f, g + "/role", {});
-  verifies = h5::read_table<std::int32_t>(f, g + "/verifies", {});
-  sample = h5::read_table<std::int32_t>(f, g + "/sample", {});
-  cusp_stats = h5::read_table<std::uint64_t>(f, g + "/cusp_stats", {6});
-  node_stats = h5::read_table<std::uint64_t>(f, g + "/node_stats", {6});
-  same_rows(g, {params.rows(), seconds.rows(), search_seconds.rows(), parent.rows(), depth.rows(),
-                ball_roots_at_cusps.rows(), cusps_without_ball_root.rows(), status.rows(), complete.rows(),
-                searched.rows(), role.rows(), verifies.rows(), sample.rows(), cusp_stats.rows(), node_stats.rows()});
-}
 
 // ---- sweep summary
 
 SweepColumns::SweepColumns(std::vector<int> swept_parameters)
     : params({static_cast<hsize_t>(swept_parameters.size()), 2}), swept(std::move(swept_parameters)) {}
+
+std::string SweepColumns::names() const {
+  std::string out;
+  for (const int p : swept) out += (out.empty() ? "" : ",") + std::string(Parameters::kNames[p]);
+  return out;
+}
 
 void SweepColumns::add(const CellState& c) {
   for (const int p : swept) put(params, c.params[p]);
@@ -342,24 +189,6 @@ void SweepColumns::add(const CellState& c) {
   put_value(internal_motion, c.internal_motion.lines.empty() ? 0 : 1);
   put_value(cusp_proof, c.report.cusps_at_centre ? 1 : 0);
   put_value(status, static_cast<int>(c.status));
-}
-void SweepColumns::write(hid_t f, const std::string& g) const {
-  h5::write_table(f, g + "/params", params);
-  h5::write_table(f, g + "/full_params", full_params);
-  h5::write_table(f, g + "/seconds", seconds);
-  h5::write_table(f, g + "/cusps", cusps);
-  h5::write_table(f, g + "/nodes", nodes);
-  h5::write_table(f, g + "/parent", parent);
-  h5::write_table(f, g + "/depth", depth);
-  h5::write_table(f, g + "/internal_motion", internal_motion);
-  h5::write_table(f, g + "/status", status);
-  h5::write_table(f, g + "/cusp_proof", cusp_proof);
-  h5::write_attribute(f, g + "/cusp_proof", "meaning", kCuspProofMeaning);
-  std::string names;
-  for (const int p : swept) names += (names.empty() ? "" : ",") + std::string(Parameters::kNames[p]);
-  h5::write_attribute(f, g + "/params", "names", names);
-  h5::write_attribute(f, g + "/full_params", "names", kParameterNames);
-  h5::write_attribute(f, g + "/status", "meaning", kStatusMeaning);
 }
 
 // ---- verification designs
@@ -386,56 +215,28 @@ VerifyRecord VerifyColumns::at(std::size_t i) const {
   v.verdict = static_cast<Verdict>(d);
   return v;
 }
-void VerifyColumns::write(hid_t f, const std::string& g) const {
-  h5::write_table(f, g + "/params", params);
-  h5::write_table(f, g + "/seconds", seconds);
-  h5::write_table(f, g + "/cell", cell);
-  h5::write_table(f, g + "/sample", sample);
-  h5::write_table(f, g + "/cusps", cusps);
-  h5::write_table(f, g + "/nodes", nodes);
-  h5::write_table(f, g + "/verdict", verdict);
-  h5::write_attribute(f, g + "/params", "names", kParameterNames);
-  h5::write_attribute(f, g + "/verdict", "meaning", kVerdictMeaning);
-}
-void VerifyColumns::read(hid_t f, const std::string& g) {
-  params = h5::read_table<double>(f, g + "/params", {7, 2});
-  seconds = h5::read_table<double>(f, g + "/seconds", {});
-  cell = h5::read_table<std::int32_t>(f, g + "/cell", {});
-  sample = h5::read_table<std::int32_t>(f, g + "/sample", {});
-  cusps = h5::read_table<std::int32_t>(f, g + "/cusps", {});
-  nodes = h5::read_table<std::int32_t>(f, g + "/nodes", {});
-  verdict = h5::read_table<std::int8_t>(f, g + "/verdict", {});
-  same_rows(g, {params.rows(), seconds.rows(), cell.rows(), sample.rows(), cusps.rows(), nodes.rows(), verdict.rows()});
-}
 
 // ---- balance
 
 void write_balance(hid_t f, const std::string& g, const Balance& b) {
-  Table<std::uint64_t> boxes_, items_;
-  Table<double> busy, idle;
+  BalanceColumns t;
   for (const RankBalance& r : b.ranks) {
-    put_value(boxes_, r.boxes);
-    put_value(items_, r.items);
-    put_value(busy, r.busy_seconds);
-    put_value(idle, r.idle_seconds);
+    put_value(t.boxes, r.boxes);
+    put_value(t.items, r.items);
+    put_value(t.busy_seconds, r.busy_seconds);
+    put_value(t.idle_seconds, r.idle_seconds);
   }
-  h5::write_table(f, g + "/boxes", boxes_);
-  h5::write_table(f, g + "/items", items_);
-  h5::write_table(f, g + "/busy_seconds", busy);
-  h5::write_table(f, g + "/idle_seconds", idle);
+  t.write(f, g);
   h5::write_attribute(f, g, "requests", b.requests);
   h5::write_attribute(f, g, "donations", b.donations);
   h5::write_attribute(f, g, "donated_boxes", b.donated_boxes);
 }
 Balance read_balance(hid_t f, const std::string& g) {
-  const auto boxes_ = h5::read_table<std::uint64_t>(f, g + "/boxes", {});
-  const auto items_ = h5::read_table<std::uint64_t>(f, g + "/items", {});
-  const auto busy = h5::read_table<double>(f, g + "/busy_seconds", {});
-  const auto idle = h5::read_table<double>(f, g + "/idle_seconds", {});
-  same_rows(g, {boxes_.rows(), items_.rows(), busy.rows(), idle.rows()});
+  BalanceColumns t;
+  t.read(f, g);
   Balance b;
-  for (std::size_t i = 0; i < boxes_.rows(); ++i)
-    b.ranks.push_back({boxes_.values[i], items_.values[i], busy.values[i], idle.values[i]});
+  for (std::size_t i = 0; i < t.size(); ++i)
+    b.ranks.push_back({t.boxes.values[i], t.items.values[i], t.busy_seconds.values[i], t.idle_seconds.values[i]});
   b.requests = h5::read_attribute<std::uint64_t>(f, g, "requests");
   b.donations = h5::read_attribute<std::uint64_t>(f, g, "donations");
   b.donated_boxes = h5::read_attribute<std::uint64_t>(f, g, "donated_boxes");
@@ -474,15 +275,6 @@ std::vector<WorkItem> ItemColumns::all() const {
     throw h5::LayoutError("'/checkpoint/boxes' holds boxes that belong to no item");
   return out;
 }
-void ItemColumns::write(hid_t f, const std::string& g) const {
-  h5::write_table(f, g + "/items", items);
-  h5::write_table(f, g + "/boxes", boxes);
-  h5::write_attribute(f, g + "/items", "columns", "id,cell,kind,boxes");
-}
-void ItemColumns::read(hid_t f, const std::string& g) {
-  items = h5::read_table<std::uint64_t>(f, g + "/items", {4});
-  boxes = h5::read_table<double>(f, g + "/boxes", {4, 2});
-}
 
 // ---- raw collector scalars
 
@@ -504,25 +296,6 @@ CaseCollector CollectorColumns::at(std::size_t i) const {
   c.cusp_seconds = seconds.row(i)[0];
   c.node_seconds = seconds.row(i)[1];
   return c;
-}
-void CollectorColumns::write(hid_t f, const std::string& g) const {
-  h5::write_table(f, g + "/cell", cell);
-  h5::write_table(f, g + "/cusp_stats", cusp_stats);
-  h5::write_table(f, g + "/node_stats", node_stats);
-  h5::write_table(f, g + "/items", items);
-  h5::write_table(f, g + "/seconds", seconds);
-  h5::write_attribute(f, g + "/cusp_stats", "columns", kStatsColumns);
-  h5::write_attribute(f, g + "/node_stats", "columns", kStatsColumns);
-  h5::write_attribute(f, g + "/items", "columns", "cusps,nodes");
-  h5::write_attribute(f, g + "/seconds", "columns", "cusps,nodes");
-}
-void CollectorColumns::read(hid_t f, const std::string& g) {
-  cell = h5::read_table<std::int32_t>(f, g + "/cell", {});
-  cusp_stats = h5::read_table<std::uint64_t>(f, g + "/cusp_stats", {6});
-  node_stats = h5::read_table<std::uint64_t>(f, g + "/node_stats", {6});
-  items = h5::read_table<std::uint64_t>(f, g + "/items", {2});
-  seconds = h5::read_table<double>(f, g + "/seconds", {2});
-  same_rows(g, {cell.rows(), cusp_stats.rows(), node_stats.rows(), items.rows(), seconds.rows()});
 }
 
 }  // namespace thom

@@ -7,6 +7,8 @@
 #include <cstring>
 #include <set>
 
+#include "io/h5_digest.hpp"
+#include "io/message_text.hpp"
 #include "io/result_file.hpp"
 #include "io/result_layout.hpp"
 
@@ -14,11 +16,7 @@ namespace thom {
 namespace {
 
 // A value from the file, fit for a one-line message.
-std::string printable(const std::string& s) {
-  std::string out;
-  for (const char c : s.substr(0, 40)) out += (c >= 32 && c < 127) ? c : '?';
-  return s.size() > 40 ? out + "..." : out;
-}
+std::string printable(const std::string& s) { return excerpt(s, 40); }
 
 std::vector<std::string> split_names(const std::string& s) {
   std::vector<std::string> names;
@@ -41,7 +39,7 @@ class Reader {
     read_cells();
     read_results();
     read_verify();
-    if (run_.is_sweep) read_sweep_names();
+    if (run_.is_sweep) read_sweep();
     run_.balance = read_balance(f_, "/balance");
     read_checkpoint();
     return std::move(run_);
@@ -106,22 +104,16 @@ class Reader {
   }
 
   void read_results() {
+    auto report_of = [&](std::int32_t c, const std::string& table) -> CaseReport& { return cell(c, table).report; };
     CuspColumns cusps;
     cusps.read(f_, "/cusps");
-    for (std::size_t i = 0; i < cusps.size(); ++i)
-      cell(cusps.cell.values[i], "/cusps/cell").report.cusps.push_back(cusps.at(i));
+    for (std::size_t i = 0; i < cusps.size(); ++i) report_of(cusps.cell.values[i], "/cusps/cell").cusps.push_back(cusps.at(i));
     NodeColumns nodes;
     nodes.read(f_, "/nodes");
-    for (std::size_t i = 0; i < nodes.size(); ++i)
-      cell(nodes.cell.values[i], "/nodes/cell").report.nodes.push_back(nodes.at(i));
+    for (std::size_t i = 0; i < nodes.size(); ++i) report_of(nodes.cell.values[i], "/nodes/cell").nodes.push_back(nodes.at(i));
     UndecidedColumns undecided;
     undecided.read(f_, "/indeterminate");
-    for (std::size_t i = 0; i < undecided.cusp_cell.rows(); ++i)
-      cell(undecided.cusp_cell.values[i], "/indeterminate/cusp_cell").report.cusp_undecided.push_back(undecided.cusp_at(i));
-    for (std::size_t i = 0; i < undecided.node_cell.rows(); ++i)
-      cell(undecided.node_cell.values[i], "/indeterminate/node_cell").report.node_undecided.push_back(undecided.node_at(i));
-    for (std::size_t i = 0; i < undecided.pair_cell.rows(); ++i)
-      cell(undecided.pair_cell.values[i], "/indeterminate/pair_cell").report.pair_undecided.push_back(undecided.pair_at(i));
+    undecided.distribute("/indeterminate", report_of);
     InternalMotionColumns motion;
     motion.read(f_, "/internal_motion");
     for (std::size_t i = 0; i < motion.size(); ++i) {
@@ -136,19 +128,26 @@ class Reader {
       cell(singular.cell.values[i], "/singular_set/cell").singular_set.push_back(singular.joint_at(i));
   }
 
-  void read_sweep_names() {
+  void read_sweep() {
     run_.sweep_parameters = split_names(h5::read_string_attribute(f_, "/sweep/params", "names"));
-    for (const std::string& name : run_.sweep_parameters)
-      if (parameter_index(name) < 0)
+    std::vector<int> swept;
+    for (const std::string& name : run_.sweep_parameters) {
+      swept.push_back(parameter_index(name));
+      if (swept.back() < 0)
         throw h5::LayoutError("'/sweep/params' names an unknown parameter '" + printable(name) + "'");
-    const auto params =
-        h5::read_table<double>(f_, "/sweep/params", {static_cast<hsize_t>(run_.sweep_parameters.size()), 2});
-    if (params.rows() != sweep_cells_)
-      throw h5::LayoutError("'/sweep/params' and the sweep cells of '/cells' have different lengths");
+    }
+    SweepColumns sweep(swept);
+    sweep.read(f_, "/sweep");
+    if (sweep.size() != sweep_cells_)
+      throw h5::LayoutError("'/sweep' and the sweep cells of '/cells' have different lengths");
   }
 
   void read_checkpoint() {
     run_.next_item_id = h5::read_attribute<std::uint64_t>(f_, "/checkpoint", "next_item_id");
+    run_.grid_next = h5::read_attribute<std::uint64_t>(f_, "/checkpoint", "grid_next");
+    run_.grid_end = h5::read_attribute<std::uint64_t>(f_, "/checkpoint", "grid_end");
+    if (run_.grid_next > run_.grid_end)
+      throw h5::LayoutError("'/checkpoint': grid_next is past grid_end");
     ItemColumns items;
     items.read(f_, "/checkpoint");
     run_.outstanding = items.all();
@@ -163,34 +162,45 @@ class Reader {
     }
 
     // The raw results of incomplete cells: the scalars first, then the lists.
+    auto collected_of = [&](std::int32_t c, const std::string& table) -> CaseCollector& {
+      CellState& s = cell(c, table);
+      if (s.complete) throw h5::LayoutError("'" + table + "' holds raw results of cell " + std::to_string(c) + ", which is complete");
+      return s.collected;
+    };
     CollectorColumns raw;
     raw.read(f_, "/checkpoint/raw");
-    for (std::size_t i = 0; i < raw.size(); ++i) cell(raw.cell.values[i], "/checkpoint/raw/cell").collected = raw.at(i);
+    for (std::size_t i = 0; i < raw.size(); ++i) collected_of(raw.cell.values[i], "/checkpoint/raw/cell") = raw.at(i);
     CuspColumns cusps;
     cusps.read(f_, "/checkpoint/raw/cusps");
     for (std::size_t i = 0; i < cusps.size(); ++i)
-      cell(cusps.cell.values[i], "/checkpoint/raw/cusps/cell").collected.cusps.push_back(cusps.at(i));
+      collected_of(cusps.cell.values[i], "/checkpoint/raw/cusps/cell").cusps.push_back(cusps.at(i));
     BallRootColumns roots;
     roots.read(f_, "/checkpoint/raw/ball_roots");
     for (std::size_t i = 0; i < roots.size(); ++i)
-      cell(roots.cell.values[i], "/checkpoint/raw/ball_roots/cell").collected.ball_roots.push_back(roots.at(i));
+      collected_of(roots.cell.values[i], "/checkpoint/raw/ball_roots/cell").ball_roots.push_back(roots.at(i));
     BallRootColumns pair_roots;
     pair_roots.read(f_, "/checkpoint/raw/pair_roots");
     for (std::size_t i = 0; i < pair_roots.size(); ++i)
-      cell(pair_roots.cell.values[i], "/checkpoint/raw/pair_roots/cell").collected.pair_roots.push_back(pair_roots.at(i));
+      collected_of(pair_roots.cell.values[i], "/checkpoint/raw/pair_roots/cell").pair_roots.push_back(pair_roots.at(i));
     UndecidedColumns undecided;
     undecided.read(f_, "/checkpoint/raw/indeterminate");
-    for (std::size_t i = 0; i < undecided.cusp_cell.rows(); ++i)
-      cell(undecided.cusp_cell.values[i], "/checkpoint/raw/indeterminate/cusp_cell")
-          .collected.cusp_undecided.push_back(undecided.cusp_at(i));
-    for (std::size_t i = 0; i < undecided.node_cell.rows(); ++i)
-      cell(undecided.node_cell.values[i], "/checkpoint/raw/indeterminate/node_cell")
-          .collected.node_undecided.push_back(undecided.node_at(i));
-    for (std::size_t i = 0; i < undecided.pair_cell.rows(); ++i)
-      cell(undecided.pair_cell.values[i], "/checkpoint/raw/indeterminate/pair_cell")
-          .collected.pair_undecided.push_back(undecided.pair_at(i));
+    undecided.distribute("/checkpoint/raw/indeterminate", collected_of);
   }
+
 };
+
+// What the status claims must hold: a complete file has no work left.
+void check_status(const RunRecord& run) {
+  if (run.status != "running" && run.status != "interrupted" && run.status != "complete")
+    throw h5::LayoutError("unknown status '" + printable(run.status) + "'");
+  if (run.status != "complete") return;
+  std::size_t open = 0;
+  for (const CellState& c : run.cells) open += c.complete ? 0 : 1;
+  if (open > 0 || !run.outstanding.empty() || run.grid_next != run.grid_end)
+    throw h5::LayoutError("status is 'complete' but " + std::to_string(open) + " cells, " +
+                          std::to_string(run.outstanding.size()) + " work items and " +
+                          std::to_string(run.grid_end - run.grid_next) + " grid cells are not done");
+}
 
 }  // namespace
 
@@ -199,6 +209,8 @@ RunRecord read_run_file(const std::string& path) {
   struct stat st {};
   if (::stat(path.c_str(), &st) != 0) throw FileError(path + ": cannot read: " + std::strerror(errno));
   if (S_ISDIR(st.st_mode)) throw FileError(path + ": is a directory, not a result file");
+  // A FIFO or a device would block HDF5 (or never end): only regular files.
+  if (!S_ISREG(st.st_mode)) throw FileError(path + ": not a regular file, not a result file");
   if (::access(path.c_str(), R_OK) != 0) throw FileError(path + ": cannot read: " + std::strerror(errno));
   if (H5Fis_hdf5(path.c_str()) <= 0) throw FileError(path + ": not an HDF5 file");
   h5::Handle f = h5::open_file(path);
@@ -210,7 +222,17 @@ RunRecord read_run_file(const std::string& path) {
     if (format != kFormatName)
       throw FileError(path + ": not a thom result file (format '" + printable(format) + "', expected '" +
                       kFormatName + "')");
-    return Reader(f.get()).read();
+    if (!h5::has_attribute(f.get(), "/", h5::kDigestAttribute))
+      throw FileError(path + ": no content digest (written by a thom older than this one, or not by thom): "
+                      "it cannot be trusted for --resume or --merge; run the job again");
+    RunRecord run = Reader(f.get()).read();
+    // Last, so that a damaged or inconsistent file is named for what is wrong with it.
+    const std::string stored = h5::read_string_attribute(f.get(), "/", h5::kDigestAttribute);
+    if (h5::content_digest(f.get()) != stored)
+      throw FileError(path + ": modified after thom wrote it (its content digest does not match): "
+                      "refused, the results and the checkpoint might disagree with its config");
+    check_status(run);
+    return run;
   } catch (const h5::LayoutError& e) {
     throw FileError(path + ": damaged or incomplete thom result file: " + e.what());
   }

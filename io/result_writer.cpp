@@ -11,6 +11,7 @@
 #include <optional>
 
 #include "arith/constants.hpp"
+#include "io/h5_digest.hpp"
 #include "io/job_config.hpp"
 #include "io/result_file.hpp"
 #include "io/result_layout.hpp"
@@ -26,6 +27,7 @@ struct ConfigFacts {
   Interval theta2 = Interval(-hi(pi_interval()), hi(pi_interval()), true);
   double cusp_precision = std::numeric_limits<double>::quiet_NaN();
   double node_precision = std::numeric_limits<double>::quiet_NaN();
+  std::optional<Parameters> box;  // the job's parameter box (a sweep: its ranges)
 };
 
 ConfigFacts facts_of(const RunRecord& run) {
@@ -35,6 +37,7 @@ ConfigFacts facts_of(const RunRecord& run) {
     f.theta2 = c.search.theta2;
     f.cusp_precision = c.search.cusp_precision;
     f.node_precision = c.search.node_precision;
+    f.box = c.manipulator;
   } catch (const ConfigError&) {
   }
   return f;
@@ -121,10 +124,16 @@ void write_root_attributes(hid_t f, const RunRecord& run, const ConfigFacts& fac
   h5::write_attribute(f, "/", "verify_inconclusive", static_cast<std::uint64_t>(t.inconclusive));
 }
 
-// /parameters: the box of the whole job, the hull of its cells.
-void write_parameters(hid_t f, const RunRecord& run) {
+// /parameters: the box of the whole job, the hull of its cells; while grid cells are
+// still to be made (they are made as the run needs them), the config's box.
+void write_parameters(hid_t f, const RunRecord& run, const ConfigFacts& facts) {
   Table<double> t({2});
-  for (int p = 0; p < 7; ++p) {
+  const bool from_config = (run.grid_next < run.grid_end || run.cells.empty()) && facts.box;
+  for (int p = 0; p < 7 && from_config; ++p) {
+    t.values.push_back(lo((*facts.box)[p]));
+    t.values.push_back(hi((*facts.box)[p]));
+  }
+  for (int p = 0; p < 7 && !from_config; ++p) {
     double l = std::numeric_limits<double>::quiet_NaN(), h = l;
     for (std::size_t i = 0; i < run.cells.size(); ++i) {
       const Interval& x = run.cells[i].params[p];  // verification designs lie inside cells
@@ -174,9 +183,7 @@ void write_results(hid_t f, const RunRecord& run, const ConfigFacts& facts) {
     if (!c.complete) continue;  // only resolved answers are results
     for (const CuspRecord& r : c.report.cusps) cusps.add(r, cell);
     for (const NodeRecord& r : c.report.nodes) nodes.add(r, cell);
-    for (const auto& u : c.report.cusp_undecided) undecided.add(u, cell);
-    for (const auto& u : c.report.node_undecided) undecided.add(u, cell);
-    for (const auto& u : c.report.pair_undecided) undecided.add_pair(u, cell);
+    undecided.add_all(c.report, cell);
   }
   cells.write(f, "/cells");
   cusps.write(f, "/cusps");
@@ -198,6 +205,8 @@ void write_results(hid_t f, const RunRecord& run, const ConfigFacts& facts) {
 void write_checkpoint(hid_t f, const RunRecord& run) {
   h5::create_group(f, "/checkpoint");
   h5::write_attribute(f, "/checkpoint", "next_item_id", run.next_item_id);
+  h5::write_attribute(f, "/checkpoint", "grid_next", run.grid_next);
+  h5::write_attribute(f, "/checkpoint", "grid_end", run.grid_end);
   ItemColumns items;
   for (const WorkItem& w : run.outstanding) items.add(w);
   items.write(f, "/checkpoint");
@@ -215,9 +224,7 @@ void write_checkpoint(hid_t f, const RunRecord& run) {
     for (const CuspRecord& r : k.cusps) cusps.add(r, cell);
     for (const BallRoot& r : k.ball_roots) roots.add(r, cell);
     for (const BallRoot& r : k.pair_roots) pair_roots.add(r, cell);
-    for (const auto& u : k.cusp_undecided) undecided.add(u, cell);
-    for (const auto& u : k.node_undecided) undecided.add(u, cell);
-    for (const auto& u : k.pair_undecided) undecided.add_pair(u, cell);
+    undecided.add_all(k, cell);
   }
   raw.write(f, "/checkpoint/raw");
   cusps.write(f, "/checkpoint/raw/cusps");
@@ -230,7 +237,7 @@ void write_record(hid_t f, const RunRecord& run) {
   check_cells(run);
   const ConfigFacts facts = facts_of(run);
   write_root_attributes(f, run, facts);
-  write_parameters(f, run);
+  write_parameters(f, run, facts);
   write_results(f, run, facts);
   h5::create_group(f, "/balance");
   write_balance(f, "/balance", run.balance);
@@ -256,10 +263,12 @@ void sync_path(const std::string& path, int flags) {
 
 void write_run_file(const std::string& path, const RunRecord& run) {
   h5::silence_errors();
-  const std::string tmp = path + ".tmp-" + std::to_string(::getpid());
+  const std::string tmp = temporary_path(path);
   try {
     h5::Handle file = h5::create_file(tmp);
     write_record(file.get(), run);
+    // Last: the digest of everything written (read back from the file itself).
+    h5::write_attribute(file.get(), "/", h5::kDigestAttribute, h5::content_digest(file.get()));
     if (H5Fclose(file.release()) < 0) throw h5::WriteError("cannot close " + tmp + " (" + h5::last_error() + ")");
     sync_path(tmp, O_RDONLY);
     if (std::rename(tmp.c_str(), path.c_str()) != 0)

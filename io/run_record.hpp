@@ -93,6 +93,9 @@ struct RunRecord {
   // The checkpoint: every item handed out or queued and not completed.
   std::uint64_t next_item_id = 0;
   std::vector<WorkItem> outstanding;
+  // Grid cells [grid_next, grid_end) of the sweep (or of its slice) are not made yet: a
+  // sweep's cells are made from their grid index as the queue needs them.
+  std::uint64_t grid_next = 0, grid_end = 0;
 };
 
 /// The verification designs of a record, counted (root attributes, summary, exit status).

@@ -5,6 +5,7 @@
 
 #include "mpi/cell_order.hpp"
 #include "mpi/verification.hpp"
+#include "search/cancel.hpp"
 #include "search/sweep.hpp"
 
 #ifndef THOM_VERSION
@@ -13,21 +14,24 @@
 
 namespace thom {
 
+// Nothing is computed here (no analysis, no grid): a signal during set-up finds the
+// master in its loop, which fills the queue as it runs.
 JobState::JobState(const JobConfig& config, std::pair<int, int> slice) : config_(config) {
   if (config_.sweep.active()) {
-    const std::vector<Parameters> grid = sweep_grid(config_.manipulator, config_.sweep);
-    const std::size_t n = grid.size(), k = slice.first, parts = slice.second;
-    const std::size_t begin = n * k / parts, end = n * (k + 1) / parts;
-    for (std::size_t i = begin; i < end; ++i) add_cell(grid[i], -1, 0);
+    // The k-th of `parts` contiguous slices; the grid's cell count fits 31 bits (config).
+    const std::uint64_t n = sweep_cell_count(config_.sweep), k = slice.first, parts = slice.second;
+    grid_next_ = n * k / parts;
+    grid_end_ = n * (k + 1) / parts;
   } else {
     add_cell(config_.manipulator, -1, 0);
   }
-  fill_queue();
 }
 
 JobState::JobState(const JobConfig& config, RunRecord resumed) : config_(config) {
   previous_wall_ = resumed.wall_seconds;
   next_id_ = resumed.next_item_id;
+  grid_next_ = resumed.grid_next;
+  grid_end_ = resumed.grid_end;
   verified_ = std::move(resumed.verified);
   for (CellState& s : resumed.cells) {
     Cell c;
@@ -43,13 +47,27 @@ JobState::JobState(const JobConfig& config, RunRecord resumed) : config_(config)
   }
   // An open cell without outstanding items was never queued (a cell is finished as soon
   // as its last item is in): fill_queue makes its items.
-  fill_queue();
 }
 
 void JobState::fill_queue() {
-  while (queue_.size() < kLowWater && next_unqueued_ < cells_.size()) {
-    const int c = static_cast<int>(next_unqueued_++);
-    if (!cells_[c].queued && !cells_[c].state.complete) queue_items(c);
+  while (queue_.size() < kLowWater) {
+    throw_if_cancelled();
+    if (grid_next_ < grid_end_) {
+      add_cell(sweep_cell(config_.manipulator, config_.sweep, grid_next_++), -1, 0);
+      queue_items(static_cast<int>(cells_.size()) - 1);
+    } else if (next_unqueued_ < cells_.size()) {
+      const int c = static_cast<int>(next_unqueued_++);
+      Cell& cc = cells_[c];
+      if (cc.queued || cc.state.complete) continue;
+      if (cc.state.collected.cusp_items + cc.state.collected.node_items > 0) {
+        cc.queued = true;  // its items are all done: only its finishing was cut short
+        finish_cell(c);
+      } else {
+        queue_items(c);
+      }
+    } else {
+      break;
+    }
   }
 }
 
@@ -68,8 +86,8 @@ CaseAnalysis& JobState::analysis(int cell) {
 }
 
 void JobState::queue_items(int cell) {
+  CaseAnalysis& a = analysis(cell);  // may throw Cancelled: the cell stays unqueued
   cells_[cell].queued = true;
-  CaseAnalysis& a = analysis(cell);
   if (cells_[cell].state.role == CellRole::Sweep) cells_[cell].state.internal_motion = a.internal_motion();
   for (WorkItem& w : a.initial_items(cell, next_id_)) {
     ++cells_[cell].open_items;
@@ -133,12 +151,16 @@ void JobState::close_item(int cell) {
 
 void JobState::finish_cell(int cell) {
   if (cells_[cell].state.role == CellRole::Verification) return finish_verification(cell);
+  // What may be cancelled (the analysis, the singular-set cover) comes before the cell
+  // changes: cancelled, it is an open cell without items whose results are all in, which
+  // fill_queue finishes (not queues again) after a resume.
   CaseAnalysis& a = analysis(cell);
+  std::vector<Box<2>> singular;
+  if (config_.singular_set_precision > 0.0) singular = singular_set_boxes(a.readings(), config_.singular_set_precision);
   CellState& s = cells_[cell].state;
   s.report = s.collected.resolve(a);
   s.internal_motion = a.internal_motion();
-  if (config_.singular_set_precision > 0.0)
-    s.singular_set = singular_set_boxes(a.readings(), config_.singular_set_precision);
+  s.singular_set = std::move(singular);
   s.complete = true;
   s.seconds = s.report.cusp_seconds + s.report.node_seconds;
   s.collected = CaseCollector();  // the report holds what is kept
@@ -150,10 +172,11 @@ void JobState::finish_cell(int cell) {
     s.status = CellStatus::Refined;
     const Parameters parent = s.params;
     const std::int32_t depth = s.depth + 1;
-    for (const Parameters& child : refine_cell(parent, config_.sweep)) {
-      add_cell(child, cell, depth);
-      queue_items(static_cast<int>(cells_.size()) - 1);
-    }
+    // Every child exists before any is queued: queuing may be cancelled, and a
+    // checkpoint must then hold all of them (open, without items).
+    const std::size_t first = cells_.size();
+    for (const Parameters& child : refine_cell(parent, config_.sweep)) add_cell(child, cell, depth);
+    for (std::size_t c = first; c < cells_.size(); ++c) queue_items(static_cast<int>(c));
   } else {
     s.status = CellStatus::Boundary;
   }
@@ -197,7 +220,7 @@ JobState::Progress JobState::progress() const {
   p.items_done = items_done_;
   p.items_queued = queue_.size();
   p.items_running = running_.size();
-  p.cells = cells_.size();
+  p.cells = cells_.size() + (grid_end_ - grid_next_);
   for (const Cell& c : cells_) {
     const CellState& s = c.state;
     if (s.complete) {
@@ -244,6 +267,8 @@ RunRecord JobState::snapshot(const std::string& status, double wall_seconds, int
   }
   r.balance = balance;
   r.next_item_id = next_id_;
+  r.grid_next = grid_next_;
+  r.grid_end = grid_end_;
   for (const auto& [id, w] : running_) r.outstanding.push_back(w);
   for (const WorkItem& w : queue_) r.outstanding.push_back(w);
   for (WorkItem& w : r.outstanding) w.cell = row[w.cell];

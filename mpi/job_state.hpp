@@ -86,10 +86,14 @@ class JobState {
     std::uint64_t open_items = 0;  // queued + running
     bool queued = false;           // its initial items were made
   };
-  /// Queue cells in order until the queue holds kLowWater items or no cell is left.
+  /// Queue cells in order until the queue holds kLowWater items or no cell is left:
+  /// grid cells first (made from their index as they are needed), then cells added
+  /// without items (verification designs, cells of a resumed record). Throws Cancelled
+  /// (search/cancel.hpp) when a signal asks, between two cells.
   void fill_queue();
   static constexpr std::size_t kLowWater = 256;
   std::size_t next_unqueued_ = 0;
+  std::uint64_t grid_next_ = 0, grid_end_ = 0;  // grid cells not yet made
   void add_cell(const Parameters& p, std::int32_t parent, std::int32_t depth);
   void queue_items(int cell);
   void close_item(int cell);

@@ -3,6 +3,7 @@
 //   thom_mpi CONFIG [-o OUTPUT.h5] [--slice K/N] [--quiet]
 //   thom_mpi --resume OUTPUT.h5 [--quiet]
 //   thom_mpi --merge OUTPUT.h5 SLICE.h5...
+//   thom_mpi --check-config CONFIG [-o OUTPUT.h5]
 //
 // Rank 0 is the master; with one rank (or without mpirun) it searches itself.
 // Exit status: 0 done; 2 bad input; 3 done, but a verification design ([sweep] verify)
@@ -20,6 +21,7 @@
 #include "io/job_config.hpp"
 #include "io/minibex.hpp"
 #include "io/result_file.hpp"
+#include "io/stored_config.hpp"
 #include "mpi/master.hpp"
 #include "mpi/merge.hpp"
 #include "mpi/protocol.hpp"
@@ -36,16 +38,18 @@ const char* kUsage =
     "       thom_mpi --resume OUTPUT.h5 [--quiet]\n"
     "       thom_mpi --merge OUTPUT.h5 SLICE.h5...\n"
     "       thom_mpi --export-minibex DIR CONFIG\n"
+    "       thom_mpi --check-config CONFIG [-o OUTPUT.h5]\n"
     "Finds and proves the cusps and nodes of the 3R manipulator (or sweep) of CONFIG.\n"
     "  -o FILE       result file (default: [output] file, else CONFIG's name with .h5)\n"
     "  --slice K/N   run only slice K (0..N-1) of N of a sweep's grid\n"
     "  --resume FILE continue an interrupted run from its result file\n"
     "  --merge OUT IN...  combine the slice files of one sweep\n"
     "  --quiet       no progress lines on stderr\n"
-    "  --export-minibex DIR  write CONFIG's cusp and ball systems as Minibex (Ibex) files\n";
+    "  --export-minibex DIR  write CONFIG's cusp and ball systems as Minibex (Ibex) files\n"
+    "  --check-config  check CONFIG and the result file name as a run would, write nothing\n";
 
 struct Args {
-  enum Mode { Run, Resume, Merge, Help, Version, ExportMinibex } mode = Run;
+  enum Mode { Run, Resume, Merge, Help, Version, ExportMinibex, CheckConfig } mode = Run;
   std::string config, output, resume, export_dir;
   std::vector<std::string> merge_inputs;
   std::pair<int, int> slice{0, 1};
@@ -87,6 +91,7 @@ Args parse_args(int argc, char** argv) {
     else if (s == "--merge") a.mode = Args::Merge;
     else if (s == "--export-minibex") a.mode = Args::ExportMinibex, a.export_dir = value("--export-minibex");
     else if (s == "--quiet" || s == "-q") a.quiet = true;
+    else if (s == "--check-config") a.mode = Args::CheckConfig;
     else if (!s.empty() && s[0] == '-') throw UsageError{"unknown option '" + s + "'"};
     else pos.push_back(s);
   }
@@ -159,18 +164,22 @@ int main(int argc, char** argv) {
         status = -2;
       } else if (args.mode == Args::Resume) {
         resumed = thom::read_run_file(args.resume);
-        config = thom::parse_config(resumed->config_path, resumed->config_text);
+        config = thom::stored_config(*resumed, args.resume);
         output = args.resume;
-        thom::check_writable(output);
+        thom::check_output(output, {});
       } else {
         config = thom::load_config(args.config);
         if (args.sliced && !config.sweep.active())
           throw UsageError{"--slice: " + args.config + " has no [sweep] section"};
         output = args.output.empty() ? default_output(config) : args.output;
-        thom::check_writable(output);
+        thom::check_output(output, {args.config});  // never over the config itself
+        if (args.mode == Args::CheckConfig) {
+          std::cout << args.config << ": ok (result file " << output << ")\n";
+          status = -1;
+        }
       }
     } catch (const UsageError& e) {
-      std::fprintf(stderr, "thom_mpi: %s\n%s", e.message.c_str(), kUsage);
+      std::fprintf(stderr, "thom_mpi: %s (thom_mpi --help: usage)\n", thom::one_line(e.message, 300).c_str());
       status = 2;
     } catch (const thom::ConfigError& e) {
       std::fprintf(stderr, "thom_mpi: %s\n", e.what());
@@ -193,7 +202,7 @@ int main(int argc, char** argv) {
     return thom::run_worker(*world, thom::parse_config(cfg_path, cfg_text));
   }
 
-  thom::install_stop_handlers();
+  thom::install_stop_handlers(true);  // long set-up phases notice the signal too
   if (resumed && resumed->status == "complete") {
     std::cerr << "thom_mpi: " << output << " is complete; nothing to resume\n";
     thom::print_summary(std::cout, *resumed, output);

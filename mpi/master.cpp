@@ -15,6 +15,7 @@
 #include "mpi/progress.hpp"
 #include "mpi/protocol.hpp"
 #include "mpi/signals.hpp"
+#include "search/cancel.hpp"
 
 namespace thom {
 namespace {
@@ -88,14 +89,29 @@ int Master::interrupted(int signal, const std::string& why) {
 
 int Master::run() {
   start_ = now_seconds();
-  write("running");
-  return ranks() == 1 ? run_serial() : run_distributed();
+  int code = 0;
+  try {
+    job_.has_queued();  // the first cells queued (cancellable), so the first file holds their items
+    write("running");
+    return ranks() == 1 ? run_serial() : run_distributed();
+  } catch (const Cancelled& c) {  // a long set-up phase (queuing cells) saw the signal
+    code = interrupted(c.signal, "interrupted by signal " + std::to_string(c.signal));
+  } catch (const FileError& e) {  // the result file cannot be written (any more)
+    std::fprintf(stderr, "thom_mpi: %s\n", e.what());
+    code = 2;
+  }
+  if (world_) world_->abort(code);
+  return code;
 }
 
 int Master::run_serial() {
   ProgressReporter progress(options_.quiet);
   RankBalance& me = balance_.ranks[0];
   while (job_.has_queued()) {
+    if (const int sig = stop_requested()) {
+      progress.finish();
+      return interrupted(sig, "interrupted by signal " + std::to_string(sig));
+    }
     const WorkItem item = job_.pop();
     ItemRunner runner(job_.analysis(item.cell), item);
     while (!runner.step(kSlice)) {
@@ -137,6 +153,9 @@ int Master::run_distributed() {
     return names;
   };
 
+  // A long set-up phase (queuing cells) that sees the signal throws; it ends the job as the
+  // stop check in the loop does, naming a worker that died (mpirun then sends SIGTERM).
+  try {
   while (true) {
     bool got = false;
     while (auto st = world_->iprobe(mpi::any_source, mpi::any_tag)) {
@@ -261,6 +280,13 @@ int Master::run_distributed() {
       last_progress = t;
     }
     if (!got) std::this_thread::sleep_for(kNap);
+  }
+  } catch (const Cancelled& c) {
+    progress.finish();
+    std::string why = "interrupted by signal " + std::to_string(c.signal);
+    const std::string gone = gone_workers();
+    if (!gone.empty()) why += "; worker " + gone + " died";
+    world_->abort(interrupted(c.signal, why));
   }
   const double t = now_seconds();
   for (int i = 1; i < n; ++i) {

@@ -6,6 +6,7 @@
 
 #include "io/job_config.hpp"
 #include "io/result_file.hpp"
+#include "io/stored_config.hpp"
 #include "mpi/cell_order.hpp"
 #include "mpi/summary.hpp"
 
@@ -15,7 +16,7 @@ int merge_slices(const std::string& output, const std::vector<std::string>& inpu
   RunRecord merged;
   JobConfig config;
   try {
-    check_writable(output);
+    check_output(output, inputs);  // never over one of the slices
     for (std::size_t f = 0; f < inputs.size(); ++f) {
       RunRecord r = read_run_file(inputs[f]);
       if (!r.is_sweep) throw FileError(inputs[f] + ": not a sweep file");
@@ -26,9 +27,11 @@ int merge_slices(const std::string& output, const std::vector<std::string>& inpu
         merged.verified.clear();
         merged.balance = Balance();
         merged.wall_seconds = 0.0;
-        config = parse_config(r.config_path, r.config_text);
+        config = stored_config(r, inputs[f]);
       } else if (r.config_text != merged.config_text) {
         throw FileError(inputs[f] + ": a slice of another sweep than " + inputs[0]);
+      } else {
+        stored_config(r, inputs[f]);  // its cells belong to the sweep
       }
       const std::int32_t offset = static_cast<std::int32_t>(merged.cells.size());
       for (CellState& c : r.cells) {
@@ -59,12 +62,13 @@ int merge_slices(const std::string& output, const std::vector<std::string>& inpu
     std::vector<const Parameters*> tops;
     for (const CellState& c : merged.cells)
       if (c.parent < 0 && c.role == CellRole::Sweep) tops.push_back(&c.params);
-    const std::size_t expected = sweep_grid(config.manipulator, config.sweep).size();
+    const std::uint64_t expected = sweep_cell_count(config.sweep);
     if (tops.size() != expected)
       throw FileError(output + ": the slices hold " + std::to_string(tops.size()) + " grid cells, the sweep has " +
                       std::to_string(expected));
     put_in_canonical_order(merged, config.sweep);
     merged.outstanding.clear();
+    merged.grid_next = merged.grid_end = expected;
     merged.status = "complete";
     write_run_file(output, merged);
   } catch (const ConfigError& e) {

@@ -7,10 +7,13 @@ is a single line, so the command line tool can report it without a traceback.
 
 import configparser
 import os
+import stat
 from types import SimpleNamespace
 
 import h5py
 import numpy as np
+
+from . import digest
 
 FORMAT = "thom-1"
 PARAMETER_NAMES = ("d2", "d3", "d4", "r2", "r3", "beta2", "beta3")
@@ -103,6 +106,8 @@ def load(path):
         raise ThomFileError(path, "no such file")
     if os.path.isdir(path):
         raise ThomFileError(path, "is a directory, not a result file")
+    if not stat.S_ISREG(os.stat(path).st_mode):  # a FIFO would block
+        raise ThomFileError(path, "not a regular file, not a result file")
     try:
         with open(path, "rb") as f:
             f.read(1)
@@ -133,6 +138,7 @@ def _read(path, f):
     for key in REQUIRED_ATTRIBUTES:
         if key not in attrs:
             raise ThomFileError(path, f"missing root attribute '{key}'")
+    _check_digest(path, f)
     parameters = _dataset(path, f, "/parameters", (2,), rows=7)
     _check_boxes(path, "/parameters", parameters)
     groups = {g: _group(path, f, g, spec) for g, spec in CASE_DATASETS.items()}
@@ -140,6 +146,20 @@ def _read(path, f):
     cells = len(sweep.status) if sweep is not None else 1
     _check_cells(path, groups, cells)
     return ThomResult(path, attrs, parameters, groups, sweep)
+
+
+def _check_digest(path, f):
+    """The checks of thom's --resume: every dataset read (HDF5 verifies each chunk's
+    checksum) and the content digest recomputed."""
+    stored = digest.stored_digest(f)
+    if stored is None:
+        raise ThomFileError(path, "no content digest (written by a thom older than this tool, or not by thom)")
+    try:
+        actual = digest.content_digest(f)
+    except Exception as e:  # a chunk failing its checksum, a foreign object
+        raise ThomFileError(path, f"damaged thom result file ({_one_line(e)})")
+    if actual != stored:
+        raise ThomFileError(path, "modified after thom wrote it (its content digest does not match)")
 
 
 def _read_sweep(path, f):

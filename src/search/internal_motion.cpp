@@ -3,12 +3,19 @@
 #include <algorithm>
 
 #include "arith/interval_eigen.hpp"
+#include "search/cancel.hpp"
 #include "trig/trig_bundle.hpp"
 
 namespace thom {
 namespace {
 
 constexpr double kMinWidth = 1e-12;
+// At most this many θ3-intervals are examined. The lines of a manipulator, or of a
+// parameter box of a sweep, take a few dozen; only a box so wide that p_x and p_y may
+// vanish on a whole range of θ3 (d4 = [0.5, 3] with d3 = 1.5) would be cut to kMinWidth
+// everywhere there (10^12 intervals). The intervals not examined then are reported as
+// lines whose bands are set aside: undecided (reason 4), which is sound, and quick.
+constexpr std::size_t kMaxIntervals = std::size_t{1} << 16;
 
 struct AxisOffset {
   TrigBundle bundle;  // p_x, p_y, p_x'
@@ -27,7 +34,15 @@ InternalMotion find_internal_motion(const KinematicMap& map, const Interval& the
   const AxisOffset p{TrigBundle({map.axis2_offset(0), map.axis2_offset(1),
                                  map.axis2_offset(0).derivative(1)})};
   std::vector<Interval> stack = {theta3}, found;
+  std::size_t examined = 0;
+  bool capped = false;
   while (!stack.empty()) {
+    if (++examined % 1024 == 0) throw_if_cancelled();
+    if (examined > kMaxIntervals) {
+      capped = true;
+      found.insert(found.end(), stack.begin(), stack.end());
+      break;
+    }
     Interval x = stack.back();
     stack.pop_back();
     IVector<3> v = p.at(x);
@@ -65,7 +80,7 @@ InternalMotion find_internal_motion(const KinematicMap& map, const Interval& the
     else
       im.lines.push_back(f);
   }
-  im.set_aside = !map.det_factors() && !im.lines.empty();
+  im.set_aside = (capped || !map.det_factors()) && !im.lines.empty();
   for (const Interval& line : im.lines) {
     const double half = im.set_aside ? 0.5 * std::max(band_width - width(line), 0.0) : 0.0;
     im.bands.push_back(line + symmetric(half));

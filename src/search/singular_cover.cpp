@@ -3,8 +3,16 @@
 #include <cmath>
 
 #include "arith/constants.hpp"
+#include "search/cancel.hpp"
 
 namespace thom {
+namespace {
+// Nodes of one cover at most (about 150 MB). A cover of the output's depth 14 over a
+// parameter box so wide that σ may vanish almost everywhere would take 4^14 nodes;
+// past this bound cells are no longer split, so the kept leaves are larger: still a
+// cover (every singular point lies in a kept leaf), only a coarser one.
+constexpr std::size_t kMaxNodes = std::size_t{1} << 21;
+}  // namespace
 
 SingularCover::SingularCover(const MapReadings& map, int depth, bool whole_singular_set)
     : leaf_size_(6.283185307179586 / std::ldexp(1.0, depth)) {
@@ -21,7 +29,8 @@ int SingularCover::build(const MapReadings& map, const Box<2>& cell, int level, 
   if (!contains_zero(sigma) && !(whole && map.may_meet_line(cell))) return -1;
   const int me = static_cast<int>(nodes_.size());
   nodes_.push_back({cell, f, -1});
-  if (level == depth) return me;
+  if (nodes_.size() % 4096 == 0) throw_if_cancelled();
+  if (level == depth || nodes_.size() >= kMaxNodes) return me;
   const double m0 = mid(cell(0)), m1 = mid(cell(1));
   const Interval h0[2] = {Interval(lo(cell(0)), m0, true), Interval(m0, hi(cell(0)), true)};
   const Interval h1[2] = {Interval(lo(cell(1)), m1, true), Interval(m1, hi(cell(1)), true)};

@@ -38,6 +38,29 @@ std::vector<Parameters> sweep_grid(const Parameters& base, const SweepSpec& spec
   return product(base, spec, ranges);
 }
 
+std::uint64_t sweep_cell_count(const SweepSpec& spec) {
+  std::uint64_t n = 1;
+  for (const SweepAxis& a : spec.axes) {
+    const auto c = static_cast<std::uint64_t>(a.cells);
+    if (c != 0 && n > UINT64_MAX / c) return UINT64_MAX;
+    n *= c;
+  }
+  return n;
+}
+
+Parameters sweep_cell(const Parameters& base, const SweepSpec& spec, std::uint64_t k) {
+  Parameters p = base;
+  for (std::size_t a = spec.axes.size(); a-- > 0;) {  // last axis fastest
+    const SweepAxis& axis = spec.axes[a];
+    const auto n = static_cast<std::uint64_t>(axis.cells);
+    const int i = static_cast<int>(k % n);
+    k /= n;
+    const double l = lo(axis.range), h = hi(axis.range);
+    p[axis.parameter] = Interval(grid_bound(l, h, i, axis.cells), grid_bound(l, h, i + 1, axis.cells), true);
+  }
+  return p;
+}
+
 std::vector<Parameters> refine_cell(const Parameters& cell, const SweepSpec& spec) {
   std::vector<std::pair<Interval, int>> ranges;
   for (const SweepAxis& a : spec.axes) ranges.push_back({cell[a.parameter], 2});

@@ -2,6 +2,7 @@
 // refinement of a cell into 2^P children (every swept parameter halved).
 #pragma once
 
+#include <cstdint>
 #include <vector>
 
 #include "model/parameters.hpp"
@@ -24,6 +25,13 @@ struct SweepSpec {
 /// The grid cells, the first axis varying slowest. Cell bounds are computed from the
 /// grid index, so neighbours share their common bound exactly.
 std::vector<Parameters> sweep_grid(const Parameters& base, const SweepSpec& spec);
+
+/// The number of grid cells (the product of the axes' cells; UINT64_MAX if larger).
+std::uint64_t sweep_cell_count(const SweepSpec& spec);
+
+/// Grid cell k (0 <= k < sweep_cell_count) of sweep_grid, computed from its index alone:
+/// a sweep never needs its whole grid in memory.
+Parameters sweep_cell(const Parameters& base, const SweepSpec& spec, std::uint64_t k);
 
 /// The 2^P children of a cell, in the same order convention.
 std::vector<Parameters> refine_cell(const Parameters& cell, const SweepSpec& spec);

@@ -5,7 +5,8 @@ N designs (samples 0..N-1), each inside its cell (swept parameters single double
 cell's range, the others as in the cell), none elsewhere; verdicts consistent with the
 counts of /verify and /sweep and with the root attributes; the summary line; exit status
 0; the same /verify with 3 ranks. Then a disagreement: the file crafted (h5py) so that
-one design was proved with another cusp count than its cell's; `--resume` of that
+one design was proved with another cusp count than its cell's (and its content digest
+rewritten, as thom refuses edited files); `--resume` of that
 complete file (serial and under mpirun) and `--merge` of it must exit with status 3 and
 print the loud line naming the design and both counts, and the merged file must carry
 the crafted /verify rows, status complete.
@@ -23,6 +24,9 @@ import numpy as np
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "resume"))
 import jobs  # noqa: E402  (sets the Open MPI root variables)
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "analysis"))
+from thom_analysis import digest as thom_digest  # noqa: E402
 
 TIMEOUT = 120
 VERDICT_MEANING = "0 agrees, 1 disagrees, 2 inconclusive"
@@ -111,6 +115,7 @@ def craft_disagreement(source, path):
         f["verify/verdict"][row] = 1
         f.attrs["verify_disagreements"] = np.uint64(1)
         d3 = float(f["verify/params"][row, 1, 0])
+    thom_digest.seal(path)  # an edited file is refused unless sealed again
     return row, cell, d3, claimed, claimed_nodes
 
 

@@ -1,6 +1,7 @@
 // The config file: what a good file means (intervals exactly as the decimals say), and
 // one test per kind of mistake, each naming the exact file, line and key.
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <cmath>
@@ -11,6 +12,7 @@
 #include "io/job_config.hpp"
 
 using namespace thom;
+using namespace std::string_literals;
 using samples::mpfr_enclosure;
 
 namespace {
@@ -358,3 +360,115 @@ TEST_F(JobConfigFile, UnreadableFile) {
 }
 
 }  // namespace
+
+// ---- issue 13: messages, non-regular files, values that run but mean nothing
+
+namespace {
+
+// One short printable line, whatever the input held.
+void expect_clean_line(const std::string& msg) {
+  EXPECT_EQ(msg.find('\n'), std::string::npos) << msg.substr(0, 200);
+  for (const char c : msg) EXPECT_TRUE(c >= 32 && c < 127) << "byte " << int(static_cast<unsigned char>(c));
+  EXPECT_LT(msg.size(), 700u) << msg.substr(0, 200);
+}
+
+std::string message_of(const std::string& text) {
+  try {
+    parse(text);
+  } catch (const ConfigError& e) {
+    expect_clean_line(e.what());
+    return e.what();
+  }
+  ADD_FAILURE() << "accepted";
+  return "";
+}
+
+}  // namespace
+
+TEST(JobConfigMessage, NulBytesAreRefusedWithTheirLine) {
+  // Before: printf stopped at the NUL ("FILE:3: key '").
+  const std::string msg = message_of(std::string("[manipulator]\nd2 = 1\n\0\0\n", 24));
+  EXPECT_EQ(msg.rfind(kFile + ":3: a NUL byte", 0), 0u) << msg;
+}
+
+TEST(JobConfigMessage, Utf16AndInvalidUtf8AreRefused) {
+  EXPECT_NE(message_of("\xFF\xFE[\0m\0"s).find("UTF-16"), std::string::npos);
+  EXPECT_NE(message_of(kManipulator + "# caf\xE9\n").find(":6: not UTF-8 text (byte \\xe9 at column 6)"),
+            std::string::npos);
+  EXPECT_NO_THROW(parse(kManipulator + "# caf\xC3\xA9, \xCE\xB8\n"));  // UTF-8 comments are fine
+}
+
+TEST(JobConfigMessage, EscapeBytesAreEscapedAndLongExcerptsCut) {
+  const std::string esc = message_of("[manipulator]\nd2 = \x1b[31mred\x07\n");
+  EXPECT_NE(esc.find("'\\x1b[31mred\\x07'"), std::string::npos) << esc;
+  const std::string key(1'000'000, 'k');
+  const std::string msg = message_of("[manipulator]\n" + key + " = 1\n");
+  EXPECT_NE(msg.find("...(1000000 bytes)"), std::string::npos) << msg;
+  const std::string value = message_of("[manipulator]\nd2 = " + std::string(1'000'000, '9') + "x\n");
+  EXPECT_NE(value.find("...(1000001 bytes)"), std::string::npos) << value;
+  const std::string line = message_of("[manipulator]\n" + std::string(100'000, '\x1b') + "\n");
+  EXPECT_EQ(line.rfind(kFile + ":2: key '\\x1b\\x1b", 0), 0u) << line;
+}
+
+TEST(JobConfigValue, LengthsBetweenAxesArePositive) {
+  expect_error("[manipulator]\nd2 = -0.5\nd3 = 1\nd4 = 1\nr2 = 0\n", 2, "d2", "beta2 -> pi - beta2");
+  expect_error("[manipulator]\nd2 = 1\nd3 = [-1, 2]\nd4 = 1\nr2 = 0\n", 3, "d3", "must be > 0");
+  expect_error("[manipulator]\nd2 = 1\nd3 = 1\nd4 = -0.7\nr2 = 0\n", 4, "d4", "|d4| and theta3 + pi");
+  expect_error("[manipulator]\nd2 = 0\nd3 = 1\nd4 = 1\nr2 = 0\n", 2, "d2", "axes 1 and 2 intersect");
+  expect_error("[manipulator]\nd2 = 1\nd3 = 0\nd4 = 1\nr2 = 0\n", 3, "d3", "axes 2 and 3 intersect");
+  expect_error("[manipulator]\nd2 = 1\nd3 = 1\nd4 = [0, 1]\nr2 = 0\n", 4, "d4", "on joint axis 3");
+  expect_error(kManipulator + "[sweep]\nd4 = [0, 1] / 4\n", 7, "d4", "on joint axis 3");
+  // Offsets along the axes keep their sign.
+  EXPECT_NO_THROW(parse("[manipulator]\nd2 = 1\nd3 = 1\nd4 = 1\nr2 = -0.5\nr3 = [-1, 1]\n"));
+}
+
+TEST(JobConfigValue, MagnitudesAndTinyNumbers) {
+  expect_error("[manipulator]\nd2 = 1e-400\n", 2, "d2", "smallest normal double");
+  expect_error("[manipulator]\nd2 = 1e-310\n", 2, "d2", "smallest normal double");
+  expect_error("[manipulator]\nd2 = 1e300\n", 2, "d2", "[-1e6, 1e6]");
+  expect_error(kManipulator + "beta3 = 7\n", 6, "beta3", "[-2*pi, 2*pi]");
+  EXPECT_NO_THROW(parse(kManipulator + "r3 = 0\nbeta2 = -0\n"));
+}
+
+TEST(JobConfigValue, JointBoxInsidePiAndPrecisionsBelowIt) {
+  expect_error(kManipulator + "[search]\ntheta2 = [-10, -9]\n", 7, "theta2", "not inside [-pi, pi]");
+  expect_error(kManipulator + "[search]\ntheta3 = [1, 1]\n", 7, "theta3", "no width");
+  expect_error(kManipulator + "[search]\ncusp_precision = 7\n", 7, "cusp_precision", "not smaller than the joint box");
+  // The precision may come before the box that makes it too coarse: named where it is.
+  expect_error(kManipulator + "[search]\nnode_precision = 0.5\ntheta3 = [0, 0.25]\n", 7, "node_precision",
+               "node_precision 0.5 is not smaller than the joint box (0.25)");
+  expect_error(kManipulator + "[search]\ntheta3 = [0, 1e-5]\n", 7, "theta3",
+               "cusp_precision 0.0001 is not smaller than the joint box (1e-05)");
+  expect_error(kManipulator + "[search]\nband_width = 6.5\n", 7, "band_width", "theta3 range");
+  expect_error(kManipulator + "[search]\nsingular_set_precision = 7\n", 7, "singular_set_precision", "2*pi");
+  // The whole torus, written to 20 digits, stays allowed.
+  EXPECT_NO_THROW(parse(kManipulator + "[search]\ntheta2 = [-3.14159265358979324, 3.14159265358979324]\n"));
+}
+
+TEST(JobConfigValue, SomethingToSearch) {
+  expect_error(kManipulator + "[search]\nnodes = no\ncusps = no\n", 8, "cusps", "nothing to search");
+}
+
+TEST(JobConfigValue, SweepLimits) {
+  expect_error(kManipulator + "[sweep]\nd3 = [1, 2] / 2\nrefine_depth = 1000\n", 8, "refine_depth", "at most 20");
+  expect_error(kManipulator + "[sweep]\nd3 = [1, 2] / 2\nverify = 5000\n", 8, "verify", "at most 1000");
+  expect_error(kManipulator + "[sweep]\nd3 = [1, 2] / 100000\nd4 = [1, 2] / 100000\n", 8, "d4",
+               "more than 2147483647");
+  EXPECT_NO_THROW(parse(kManipulator + "[sweep]\nd3 = [1, 2] / 40000\nd4 = [1, 2] / 40000\nrefine_depth = 20\n"));
+}
+
+TEST_F(JobConfigFile, NonRegularFilesAreRefusedAtOnce) {
+  const std::string fifo = (dir_ / "fifo.cfg").string();
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  for (const std::string& file : {fifo, std::string("/dev/zero")}) {
+    try {
+      load_config(file);  // before: blocked for ever on the FIFO
+      ADD_FAILURE() << file;
+    } catch (const ConfigError& e) {
+      EXPECT_EQ(std::string(e.what()), file + ":0: cannot read: not a regular file (a FIFO or a device?)");
+    }
+  }
+  const std::string big = (dir_ / "big.cfg").string();
+  std::ofstream(big) << kManipulator << std::string(2'000'000, '#') << "\n";
+  EXPECT_THROW(load_config(big), ConfigError);
+}

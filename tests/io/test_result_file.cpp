@@ -11,7 +11,11 @@
 #include <random>
 #include <sstream>
 
+#include "io/h5_digest.hpp"
+#include "io/h5_handle.hpp"
 #include "io/result_file.hpp"
+#include "io/sha256.hpp"
+#include "io/stored_config.hpp"
 #include "record_compare.hpp"
 #include "sample_run.hpp"
 
@@ -323,6 +327,183 @@ TEST_F(ResultFile, CheckWritableRefusesReadOnlyPlaces) {
   EXPECT_THROW(check_writable((locked / "new.h5").string()), FileError);
   EXPECT_THROW(check_writable(ro), FileError);
   fs::permissions(locked, fs::perms::owner_all);
+}
+
+
+// ---- issue 13: content digest, outputs that are inputs, non-regular files
+
+TEST(Sha256, KnownVectors) {
+  auto hex = [](const std::string& s) {
+    Sha256 h;
+    h.update(s);
+    return Sha256::hex(h.finish());
+  };
+  EXPECT_EQ(hex(""), "e3b0c44298fc1c149afbf4c8996fb92427ae41e4649b934ca495991b7852b855");
+  EXPECT_EQ(hex("abc"), "ba7816bf8f01cfea414140de5dae2223b00361a396177a9cb410ff61f20015ad");
+  EXPECT_EQ(hex("abcdbcdecdefdefgefghfghighijhijkijkljklmklmnlmnomnopnopq"),
+            "248d6a61d20638b8e5c026930c3e6039a33ce45964ff2167f6ecedd419db06c1");
+  Sha256 million;
+  const std::string a(1000, 'a');
+  for (int i = 0; i < 1000; ++i) million.update(a);
+  EXPECT_EQ(Sha256::hex(million.finish()), "cdc76e5c9914fb9281a1c7e284d73e67f1809a48a497200e046d39ccc7112cd0");
+}
+
+namespace {
+
+// Opens `file` read-write, applies `edit`, and (with `reseal`) writes its digest again.
+template <class F>
+void edit_file(const std::string& file, F&& edit, bool reseal = false) {
+  h5::silence_errors();
+  const hid_t f = H5Fopen(file.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+  ASSERT_GE(f, 0);
+  edit(f);
+  if (reseal) {
+    H5Adelete(f, h5::kDigestAttribute);
+    const std::string d = h5::content_digest(f);
+    const hid_t type = H5Tcopy(H5T_C_S1);
+    H5Tset_size(type, H5T_VARIABLE);
+    H5Tset_cset(type, H5T_CSET_UTF8);
+    const hid_t space = H5Screate(H5S_SCALAR);
+    const hid_t a = H5Acreate2(f, h5::kDigestAttribute, type, space, H5P_DEFAULT, H5P_DEFAULT);
+    const char* p = d.c_str();
+    H5Awrite(a, type, &p);
+    H5Aclose(a), H5Sclose(space), H5Tclose(type);
+  }
+  ASSERT_GE(H5Fclose(f), 0);
+}
+
+void set_string_attribute(hid_t f, const char* name, const std::string& value) {
+  H5Adelete(f, name);
+  const hid_t type = H5Tcopy(H5T_C_S1);
+  H5Tset_size(type, H5T_VARIABLE);
+  H5Tset_cset(type, H5T_CSET_UTF8);
+  const hid_t space = H5Screate(H5S_SCALAR);
+  const hid_t a = H5Acreate2(f, name, type, space, H5P_DEFAULT, H5P_DEFAULT);
+  const char* p = value.c_str();
+  H5Awrite(a, type, &p);
+  H5Aclose(a), H5Sclose(space), H5Tclose(type);
+}
+
+}  // namespace
+
+TEST_F(ResultFile, EveryFileCarriesTheDigestOfItsContent) {
+  const std::string file = path("d.h5");
+  write_run_file(file, samples::interrupted_sweep_record());
+  const hid_t f = H5Fopen(file.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  ASSERT_GE(f, 0);
+  const std::string stored = [&] {
+    const hid_t a = H5Aopen(f, h5::kDigestAttribute, H5P_DEFAULT);
+    const hid_t t = H5Aget_type(a);
+    char* p = nullptr;
+    H5Aread(a, t, &p);
+    std::string s = p;
+    H5free_memory(p), H5Tclose(t), H5Aclose(a);
+    return s;
+  }();
+  EXPECT_EQ(stored.rfind("sha256:", 0), 0u);
+  EXPECT_EQ(stored.size(), 7u + 64u);
+  EXPECT_EQ(h5::content_digest(f), stored);
+  H5Fclose(f);
+  EXPECT_NO_THROW(read_run_file(file));
+}
+
+// Before: an edited config (r2 = 0.5 -> 0.9) or status (interrupted -> complete) was
+// resumed from, silently.
+TEST_F(ResultFile, RefusesEditedFiles) {
+  const RunRecord run = samples::interrupted_sweep_record();
+  const std::string config = path("config.h5"), status = path("status.h5"), numbers = path("numbers.h5");
+  for (const std::string& f : {config, status, numbers}) write_run_file(f, run);
+  std::string text = run.config_text;
+  ASSERT_NE(text.find("r2 = 0.2"), std::string::npos);
+  text.replace(text.find("r2 = 0.2"), 8, "r2 = 0.9");
+  edit_file(config, [&](hid_t f) { set_string_attribute(f, "config", text); });
+  expect_refused(config, "modified after thom wrote it");
+  edit_file(status, [&](hid_t f) { set_string_attribute(f, "status", "complete"); });
+  expect_refused(status, "modified after thom wrote it");
+  edit_file(numbers, [&](hid_t f) {
+    const hid_t d = H5Dopen2(f, "/checkpoint/boxes", H5P_DEFAULT);
+    std::vector<double> v(8 * 1000);
+    const hid_t space = H5Dget_space(d);
+    hsize_t dims[3] = {};
+    H5Sget_simple_extent_dims(space, dims, nullptr);
+    v.resize(dims[0] * 8);
+    H5Dread(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data());
+    v[0] += 0.125;
+    H5Dwrite(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data());
+    H5Sclose(space), H5Dclose(d);
+  });
+  expect_refused(numbers, "modified after thom wrote it");
+}
+
+TEST_F(ResultFile, RefusesFilesWithoutADigestAndCompleteFilesWithWorkLeft) {
+  const std::string old = path("old.h5"), done = path("done.h5");
+  write_run_file(old, samples::interrupted_sweep_record());
+  edit_file(old, [](hid_t f) { H5Adelete(f, h5::kDigestAttribute); });
+  expect_refused(old, "no content digest");
+  // Sealed again (the digest matches), but complete with work left: still refused.
+  write_run_file(done, samples::interrupted_sweep_record());
+  edit_file(done, [](hid_t f) { set_string_attribute(f, "status", "complete"); }, true);
+  expect_refused(done, "status is 'complete' but");
+}
+
+TEST_F(ResultFile, StoredConfigIsNamedByTheResultFileAndMustMatchItsCells) {
+  RunRecord run = samples::case_e_record(false);
+  EXPECT_NO_THROW(stored_config(run, "e.h5"));
+  RunRecord edited = run;
+  edited.config_text.replace(edited.config_text.find("r2 = 0.5"), 8, "r2 = 0.9");
+  try {
+    stored_config(edited, "e.h5");
+    ADD_FAILURE();
+  } catch (const FileError& e) {
+    EXPECT_NE(std::string(e.what()).find("e.h5: does not match its own config: cell 0 has r2"), std::string::npos)
+        << e.what();
+  }
+  edited.config_text.replace(edited.config_text.find("r2 = 0.9"), 8, "r2 = zz.");
+  try {
+    stored_config(edited, "e.h5");
+    ADD_FAILURE();
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(std::string(e.what()).rfind("e.h5[config]:", 0), 0u) << e.what();  // not the .cfg's name
+  }
+  EXPECT_EQ(stored_config(run, "e.h5").path, run.config_path);
+}
+
+TEST_F(ResultFile, AnOutputIsNeverAnInput) {
+  const std::string cfg = path("X.cfg");
+  write_bytes(cfg, "[manipulator]\nd2 = 1\n");
+  fs::create_hard_link(cfg, path("hard.cfg"));
+  fs::create_symlink(cfg, path("soft.h5"));
+  for (const std::string& out : {cfg, path("hard.cfg"), path("soft.h5"), (dir_ / "." / "X.cfg").string()})
+    EXPECT_THROW(check_output(out, {cfg}), FileError) << out;
+  EXPECT_NO_THROW(check_output(path("new.h5"), {cfg}));
+  EXPECT_EQ(read_bytes(cfg), "[manipulator]\nd2 = 1\n");
+}
+
+TEST_F(ResultFile, OutputsWhoseTemporaryCannotBeCreatedAreRefused) {
+  // Before: accepted, then an uncaught FileError at the first write (exit 134).
+  const std::string long_name = path(std::string(250, 'x') + ".h5");
+  EXPECT_THROW(check_writable(long_name), FileError);
+  EXPECT_THROW(check_writable("/proc/thom_result.h5"), FileError);
+  const std::string fifo = path("fifo.h5");
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  EXPECT_THROW(check_writable(fifo), FileError);  // renaming over it would replace it
+  EXPECT_EQ(strays(dir_, {"fifo.h5"}), std::vector<std::string>{});
+}
+
+TEST_F(ResultFile, RefusesNonRegularFiles) {
+  const std::string fifo = path("fifo.h5");
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  try {
+    read_run_file(fifo);  // before: blocked in HDF5
+    ADD_FAILURE();
+  } catch (const FileError& e) {
+    EXPECT_NE(std::string(e.what()).find("not a regular file"), std::string::npos) << e.what();
+  }
+}
+
+TEST(FileErrorText, IsOnePrintableLine) {
+  const FileError e(std::string("a\nb\x1b[2J\0c", 9));
+  EXPECT_EQ(std::string(e.what()), "a\\x0ab\\x1b[2J\\x00c");
 }
 
 }  // namespace

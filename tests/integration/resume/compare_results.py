@@ -14,7 +14,8 @@ import h5py
 import numpy as np
 
 # Per run, not per result: timings, the ranks of the last run, the load balance.
-IGNORED_ATTRIBUTES = {"wall_seconds", "cusp_seconds", "node_seconds", "ranks"}
+# The digest covers the timings too, so it differs whenever they do.
+IGNORED_ATTRIBUTES = {"wall_seconds", "cusp_seconds", "node_seconds", "ranks", "digest"}
 IGNORED_GROUPS = ("balance", "checkpoint")
 # The tables of certified roots: a row appearing twice would be a root counted twice.
 ROOT_TABLES = ["cusps/unique", "nodes/joint"]
