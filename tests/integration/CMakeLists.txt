@@ -42,3 +42,23 @@ add_test(NAME resume_worker_death
 set_tests_properties(resume_after_kill resume_bad_files resume_worker_death PROPERTIES
   TIMEOUT 300 LABELS "integration;resume")
 # ---- end of checkpoint and resume
+
+# ---- Issue 13, what fuzzing broke (hardening/): one test per failure found, each thom_mpi
+# run as a user runs it (pytest; `-k` picks the item).
+set(HARDENING_ENV
+    "THOM_MPI=$<TARGET_FILE:thom_mpi>" "MPIEXEC=${MPIEXEC_EXECUTABLE}"
+    "THOM_CASES=${PROJECT_SOURCE_DIR}/jobs/cases" "THOM_ANALYSIS=${PROJECT_SOURCE_DIR}/analysis"
+    "HARDENING_WORK=${CMAKE_CURRENT_BINARY_DIR}/hardening" "PYTHONDONTWRITEBYTECODE=1")
+foreach(item IN ITEMS "1_temp_output:item1" "2_sigterm_setup:item2_sigterm_and" "2_sigterm_mpirun:item2_sigterm_under"
+                      "3_merge_into_input:item3" "4_output_is_config:item4" "5_edited_files:item5"
+                      "6_messages:item6" "7_non_regular_inputs:item7" "8_meaningless_values:item8"
+                      "9_report_checks_like_resume:item9")
+  string(REPLACE ":" ";" parts "${item}")
+  list(GET parts 0 name)
+  list(GET parts 1 selector)
+  add_test(NAME hardening_${name}
+           COMMAND /usr/bin/python3 -m pytest -q -s -p no:cacheprovider -k ${selector}
+                   ${CMAKE_CURRENT_SOURCE_DIR}/hardening/test_hardening.py)
+  set_tests_properties(hardening_${name} PROPERTIES ENVIRONMENT "${HARDENING_ENV}" TIMEOUT 300
+                       LABELS "integration;hardening")
+endforeach()
