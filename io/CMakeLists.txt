@@ -18,10 +18,12 @@ add_library(thom_io STATIC
   decimal_order.cpp
   config_values.cpp
   job_config.cpp
+  collision_config.cpp
   parameter_index.cpp
   h5_handle.cpp
   h5_table.cpp
   result_layout.cpp
+  collision_layout.cpp
   result_writer.cpp
   result_reader.cpp
   check_writable.cpp

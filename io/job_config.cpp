@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "arith/decimal.hpp"
+#include "io/collision_config.hpp"
 #include "io/config_values.hpp"
 #include "io/ini_reader.hpp"
 #include "io/parameter_index.hpp"
@@ -107,7 +108,7 @@ JobConfig parse_config(const std::string& path, const std::string& text) {
   const IniDocument doc = read_ini(path, text);
   int manipulator_line = 0;
   for (const IniSection& s : doc.sections) {
-    if (!listed(kSections, s.name))
+    if (!listed(kSections, s.name) && !is_collision_section(s.name))
       throw ConfigError(path, s.line, "[" + s.name + "]",
                         "unknown section (expected [manipulator], [search], [output] or [sweep])");
     if (s.name == "manipulator") manipulator_line = s.line;
@@ -129,6 +130,8 @@ JobConfig parse_config(const std::string& path, const std::string& text) {
       read_search(c, at, e.value);
     } else if (e.section == "output") {
       read_output(c, at, e.value);
+    } else if (is_collision_section(e.section)) {
+      continue;  // read_collision, once the manipulator is known
     } else {
       read_sweep(c, at, e.value);
     }
@@ -142,6 +145,11 @@ JobConfig parse_config(const std::string& path, const std::string& text) {
     if (!given[p])
       throw ConfigError(path, manipulator_line, std::string(Parameters::kNames[p]),
                         "missing (required in [manipulator])");
+  c.search.collision = read_collision(path, doc, c.manipulator);
+  if (c.search.collision && c.sweep.active())
+    for (const IniSection& s : doc.sections)
+      if (s.name == "sweep")
+        throw ConfigError(path, s.line, "[sweep]", "a collision analysis is for one manipulator, not a sweep");
   return c;
 }
 

@@ -457,7 +457,7 @@ std::vector<WorkItem> ItemColumns::all() const {
   std::size_t next_box = 0;
   for (std::size_t i = 0; i < items.rows(); ++i) {
     const std::uint64_t* r = items.row(i);
-    if (r[1] > 0xffffffffu || r[2] > static_cast<std::uint64_t>(SearchKind::Regular) || r[3] > boxes.rows() - next_box)
+    if (r[1] > 0xffffffffu || r[2] > static_cast<std::uint64_t>(SearchKind::Collision) || r[3] > boxes.rows() - next_box)
       throw h5::LayoutError("'/checkpoint/items' row " + std::to_string(i) + " is inconsistent");
     WorkItem w;
     w.id = r[0];

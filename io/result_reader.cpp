@@ -7,6 +7,7 @@
 #include <cstring>
 #include <set>
 
+#include "io/collision_layout.hpp"
 #include "io/result_file.hpp"
 #include "io/result_layout.hpp"
 
@@ -44,6 +45,7 @@ class Reader {
     if (run_.is_sweep) read_sweep_names();
     run_.balance = read_balance(f_, "/balance");
     read_checkpoint();
+    read_collision(f_, run_);
     return std::move(run_);
   }
 

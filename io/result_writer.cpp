@@ -11,6 +11,7 @@
 #include <optional>
 
 #include "arith/constants.hpp"
+#include "io/collision_layout.hpp"
 #include "io/job_config.hpp"
 #include "io/result_file.hpp"
 #include "io/result_layout.hpp"
@@ -224,6 +225,7 @@ void write_checkpoint(hid_t f, const RunRecord& run) {
   roots.write(f, "/checkpoint/raw/ball_roots");
   pair_roots.write(f, "/checkpoint/raw/pair_roots");
   undecided.write(f, "/checkpoint/raw/indeterminate");
+  write_collision_checkpoint(f, run);
 }
 
 void write_record(hid_t f, const RunRecord& run) {
@@ -232,6 +234,7 @@ void write_record(hid_t f, const RunRecord& run) {
   write_root_attributes(f, run, facts);
   write_parameters(f, run);
   write_results(f, run, facts);
+  write_collision(f, run);
   h5::create_group(f, "/balance");
   write_balance(f, "/balance", run.balance);
   write_checkpoint(f, run);

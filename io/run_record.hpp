@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "collision/collision_report.hpp"
 #include "model/parameters.hpp"
 #include "search/internal_motion.hpp"
 #include "search/resolve.hpp"
@@ -50,6 +51,8 @@ struct CellState {
   CellRole role = CellRole::Sweep;
   std::int32_t verifies = -1;  // Verification: index of the proved cell it checks
   std::int32_t sample = -1;    // Verification: index of the design among that cell's
+  CollisionCollector collision_collected;  // raw boxes of the collision paving (until complete)
+  CollisionReport collision;               // the collision analysis, when asked for (complete)
 };
 
 /// A finished verification design (/verify).

@@ -7,6 +7,7 @@ add_library(thom_driver STATIC
   progress.cpp
   signals.cpp
   summary.cpp
+  collision_summary.cpp
   verification.cpp
   worker.cpp
 )

@@ -12,6 +12,13 @@
 #endif
 
 namespace thom {
+namespace {
+// The collision paving's results go to their own collector.
+void collect_result(CellState& s, const ItemResult& r) {
+  if (r.kind == SearchKind::Collision) s.collision_collected.add(r);
+  else s.collected.add(r);
+}
+}  // namespace
 
 JobState::JobState(const JobConfig& config, std::pair<int, int> slice) : config_(config) {
   if (config_.sweep.active()) {
@@ -97,7 +104,7 @@ void JobState::complete(std::uint64_t id, const ItemResult& r) {
   if (it == running_.end()) throw std::logic_error("result for an item that is not running");
   const int cell = it->second.cell;
   running_.erase(it);
-  cells_[cell].state.collected.add(r);
+  collect_result(cells_[cell].state, r);
   ++items_done_;
   close_item(cell);
 }
@@ -109,7 +116,7 @@ std::uint64_t JobState::split(std::uint64_t id, const ItemResult& partial, std::
   const WorkItem original = it->second;
   running_.erase(it);
   Cell& c = cells_[original.cell];
-  c.state.collected.add(partial);
+  collect_result(c.state, partial);
   ++items_done_;
   std::uint64_t kept_id = 0;
   if (!given.empty()) {
@@ -141,7 +148,12 @@ void JobState::finish_cell(int cell) {
     s.singular_set = singular_set_boxes(a.readings(), config_.singular_set_precision);
   s.complete = true;
   s.seconds = s.report.cusp_seconds + s.report.node_seconds;
+  if (a.collision()) {
+    s.collision = resolve_collision(*a.collision(), s.collision_collected, s.report);
+    s.seconds += s.collision.seconds;
+  }
   s.collected = CaseCollector();  // the report holds what is kept
+  s.collision_collected = CollisionCollector();
   cells_[cell].analysis.reset();
   if (fully_proved(s.report)) {
     s.status = CellStatus::Proved;
@@ -202,11 +214,11 @@ JobState::Progress JobState::progress() const {
     const CellState& s = c.state;
     if (s.complete) {
       ++p.cells_done;
-      p.boxes += s.report.cusp_stats.boxes + s.report.node_stats.boxes;
+      p.boxes += s.report.cusp_stats.boxes + s.report.node_stats.boxes + s.collision.stats.boxes;
       p.cusps += s.report.cusps.size();
       p.nodes += s.report.nodes.size();
     } else {
-      p.boxes += s.collected.cusp_stats.boxes + s.collected.node_stats.boxes;
+      p.boxes += s.collected.cusp_stats.boxes + s.collected.node_stats.boxes + s.collision_collected.stats.boxes;
       p.cusps += s.collected.cusps.size();
       for (const BallRoot& b : s.collected.ball_roots) p.nodes += lo(b.tight(kR)) > 0.0 ? 1 : 0;
     }

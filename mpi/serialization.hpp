@@ -59,6 +59,11 @@ void serialize(Ar& ar, thom::SearchStats& s, unsigned) {
 }
 
 template <class Ar>
+void serialize(Ar& ar, thom::PavingBox& b, unsigned) {
+  ar & b.box & b.kind & b.det_sign & b.pairs;
+}
+
+template <class Ar>
 void serialize(Ar& ar, thom::WorkItem& w, unsigned) {
   ar & w.id & w.cell & w.kind & w.boxes;
 }
@@ -67,7 +72,7 @@ template <class Ar>
 void serialize(Ar& ar, thom::ItemResult& r, unsigned) {
   ar & r.id & r.cell & r.kind & r.cusps & r.cusp_undecided & r.ball_roots & r.pair_roots &
       r.node_undecided & r.pair_undecided &
-      r.stats & r.seconds;
+      r.stats & r.seconds & r.paving;
 }
 
 }  // namespace boost::serialization

@@ -7,6 +7,7 @@
 
 #include "io/job_config.hpp"
 #include "io/parameter_index.hpp"
+#include "mpi/collision_summary.hpp"
 #include "mpi/verification.hpp"
 
 namespace thom {
@@ -39,11 +40,11 @@ void print_case(std::ostream& out, const RunRecord& run, const CellState& c) {
   }
   if (r.cusps_searched) {
     out << "cusps: " << r.cusps.size() << (r.cusps_proved() ? " (proved; nothing undecided)" : " certified, ")
-        << (r.cusps_proved() ? "" : std::to_string(r.cusp_undecided.size()) + " boxes undecided")
+        << (r.cusps_proved() ? "" : std::to_string(r.cusp_undecided.size()) + " boxes undecided") << posture_tag(c)
         << fmt("   [%.3f s, %.0f boxes]\n", r.cusp_seconds, static_cast<double>(r.cusp_stats.boxes));
     for (std::size_t i = 0; i < r.cusps.size(); ++i)
       out << "  c" << i + 1 << "  (theta2, theta3) = " << point(r.cusps[i].tight) << "   "
-          << image(r.cusps[i].workspace) << "\n";
+          << image(r.cusps[i].workspace) << cusp_access_tag(c, i) << "\n";
   }
   if (r.nodes_searched) {
     out << "nodes: " << r.nodes.size() << (r.nodes_proved() ? " (proved; nothing undecided)" : " certified, ")
@@ -51,8 +52,9 @@ void print_case(std::ostream& out, const RunRecord& run, const CellState& c) {
         << fmt("   [%.3f s, %.0f boxes]\n", r.node_seconds, static_cast<double>(r.node_stats.boxes));
     for (std::size_t i = 0; i < r.nodes.size(); ++i)
       out << "  n" << i + 1 << "  " << point(r.nodes[i].first) << " & " << point(r.nodes[i].second) << "   "
-          << image(r.nodes[i].workspace) << "\n";
+          << image(r.nodes[i].workspace) << node_access_tag(c, i) << "\n";
   }
+  print_collision(out, c);
   (void)run;
 }
 

@@ -26,6 +26,17 @@ add_library(thom_core STATIC
   search/singular_cover.cpp
   search/resolve.cpp
   search/sweep.cpp
+  collision/spec.cpp
+  collision/chain_motion.cpp
+  collision/pair_test.cpp
+  collision/det_sign.cpp
+  collision/paving.cpp
+  collision/collision_analysis.cpp
+  collision/posture_graph.cpp
+  collision/accessibility.cpp
+  collision/posture_change.cpp
+  collision/injectivity.cpp
+  collision/collision_report.cpp
 )
 target_include_directories(thom_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(thom_core PUBLIC Eigen3::Eigen Boost::headers)

@@ -42,6 +42,8 @@ CaseAnalysis::CaseAnalysis(const Parameters& params, const SearchSettings& setti
       cover_(readings_, settings.search_nodes ? settings.cover_depth : 0),  // used by the node search only
       im_(internal_motion_of(map_, settings)),
       domain_(settings.theta2, settings.theta3, im_.set_aside ? im_.bands : std::vector<Interval>{}) {
+  if (settings.collision)
+    collision_ = std::make_unique<CollisionAnalysis>(map_, settings.collision, settings.theta2, settings.theta3);
   if (!settings.search_cusps || settings.search_nodes || im_.set_aside || !covers_circle(settings.theta2) ||
       !covers_circle(settings.theta3))
     return;
@@ -92,6 +94,8 @@ std::vector<WorkItem> CaseAnalysis::initial_items(std::int32_t cell, std::uint64
     for (const FlatBox& b : boxes)
       if (!(b[0] > b[5])) add(SearchKind::Pair, b);
   }
+  if (collision_)
+    for (const FlatBox& b : collision_->item_boxes()) add(SearchKind::Collision, b);
   return items;
 }
 
@@ -123,6 +127,14 @@ struct ItemRunner::Pair {
       : problem(a.pair_system(), a.readings(), a.singular_cover(), a.domain(), a.settings()), bb(problem) {}
 };
 
+struct ItemRunner::Collision {
+  PavingProblem problem;
+  BranchAndBound<PavingProblem> bb;
+  explicit Collision(const CollisionAnalysis& c)
+      : problem(c.tester(), c.det_sign(), c.spec().precision, c.spec().det_precision(), c.uses_theta1()),
+        bb(problem) {}
+};
+
 struct ItemRunner::Node {
   NodeProblem problem;
   BranchAndBound<NodeProblem> bb;
@@ -149,6 +161,11 @@ ItemRunner::ItemRunner(const CaseAnalysis& analysis, const WorkItem& item) : ite
       regular_ = std::make_unique<Regular>(analysis);
       for (const FlatBox& b : item.boxes) regular_->bb.push(unflatten<4>(b));
       break;
+    case SearchKind::Collision:
+      if (!analysis.collision()) throw std::invalid_argument("a Collision item for a case without collision analysis");
+      collision_ = std::make_unique<Collision>(*analysis.collision());
+      for (const FlatBox& b : item.boxes) collision_->bb.push(unflatten_paving(b));
+      break;
   }
 }
 
@@ -169,6 +186,8 @@ void collect(const PairProblem& p, ItemResult& r) {
   r.pair_roots = p.roots;
   r.pair_undecided = p.undecided;
 }
+void collect(const PavingProblem& p, ItemResult& r) { r.paving = p.boxes; }
+void forget(PavingProblem& p) { p.boxes.clear(); }
 void forget(CuspProblem& p) { p.cusps.clear(), p.undecided.clear(); }
 void forget(RegularityProblem& p) { p.undecided.clear(); }
 void forget(NodeProblem& p) { p.roots.clear(), p.undecided.clear(); }
@@ -181,6 +200,7 @@ decltype(auto) ItemRunner::visit(F&& f) const {
   if (cusp_) return f(cusp_->problem, cusp_->bb);
   if (node_) return f(node_->problem, node_->bb);
   if (pair_) return f(pair_->problem, pair_->bb);
+  if (collision_) return f(collision_->problem, collision_->bb);
   return f(regular_->problem, regular_->bb);
 }
 

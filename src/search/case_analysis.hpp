@@ -8,6 +8,7 @@
 #include <optional>
 #include <variant>
 
+#include "collision/collision_analysis.hpp"
 #include "model/kinematic_map.hpp"
 #include "search/branch_and_bound.hpp"
 #include "search/cusp_search.hpp"
@@ -40,6 +41,8 @@ class CaseAnalysis {
   const SingularCover& singular_cover() const { return cover_; }
   const JointDomain& domain() const { return domain_; }
   const InternalMotion& internal_motion() const { return im_; }
+  /// The collision paving of the case, when the settings ask for one (else null).
+  const CollisionAnalysis* collision() const { return collision_.get(); }
 
   /// Cusp counts of this parameter box by continuation (regularity_search.hpp): when
   /// the box has one or two interval parameters, no band set aside for internal motion,
@@ -76,6 +79,7 @@ class CaseAnalysis {
   std::unique_ptr<KinematicMap> centre_map_;
   std::unique_ptr<CuspSystem> centre_cusp_;
   SearchSettings centre_settings_;
+  std::unique_ptr<CollisionAnalysis> collision_;
 };
 
 /// A work item being searched, in slices, able to hand part of its boxes to another
@@ -105,6 +109,7 @@ class ItemRunner {
   struct Node;
   struct Pair;
   struct Regular;
+  struct Collision;
   template <class F>
   decltype(auto) visit(F&& f) const;
   const WorkItem item_;
@@ -112,6 +117,7 @@ class ItemRunner {
   std::unique_ptr<Node> node_;
   std::unique_ptr<Pair> pair_;
   std::unique_ptr<Regular> regular_;
+  std::unique_ptr<Collision> collision_;
   double seconds_ = 0.0;
 };
 

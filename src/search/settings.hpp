@@ -1,10 +1,14 @@
 // What a search is asked to do: the joint box, precisions and solver choices.
 #pragma once
 
+#include <memory>
+
 #include "arith/interval.hpp"
 #include "newton/interval_newton.hpp"
 
 namespace thom {
+
+struct CollisionSpec;
 
 struct SearchSettings {
   Interval theta2{-3.1415, 3.1415};  // the joint box J
@@ -21,6 +25,7 @@ struct SearchSettings {
   int cover_depth = 9;            // singular-set covering with leaves of side 2π/2^depth
   bool search_cusps = true;
   bool search_nodes = true;
+  std::shared_ptr<const CollisionSpec> collision;  // set: also pave joint space for collisions
 
   double band() const { return band_width > 0.0 ? band_width : cusp_precision; }
 };

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "collision/paving_box.hpp"
 #include "search/records.hpp"
 #include "search/stats.hpp"
 
@@ -14,8 +15,9 @@ namespace thom {
 /// Cusp: joint boxes, cusp system. Node: ball boxes near the diagonal, ball system.
 /// Pair: pairs of joint boxes far from the diagonal, system (3). Regular: boxes
 /// (θ2, θ3, q1, q2) of J × P where the cusp system must be regular (cusp counts over a
-/// parameter box by continuation, regularity_search.hpp).
-enum class SearchKind : int { Cusp = 0, Node = 1, Pair = 2, Regular = 3 };
+/// parameter box by continuation, regularity_search.hpp). Collision: boxes of the
+/// collision paving, (θ1, θ2, θ3) and their inherited state (collision/paving.hpp).
+enum class SearchKind : int { Cusp = 0, Node = 1, Pair = 2, Regular = 3, Collision = 4 };
 
 /// A box of up to 4 dimensions as (lo, hi) pairs.
 using FlatBox = std::array<double, 8>;
@@ -50,6 +52,7 @@ struct ItemResult {
   std::vector<BallRoot> pair_roots;            // (a, b) boxes of system (3)
   std::vector<UndecidedBox<4>> node_undecided;  // ball boxes (m2, m3, r, φ)
   std::vector<UndecidedBox<4>> pair_undecided;  // pair boxes (θ2, θ3 of a, of b)
+  std::vector<PavingBox> paving;                // boxes of the collision paving
   SearchStats stats;
   double seconds = 0.0;
 };
