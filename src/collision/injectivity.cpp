@@ -11,8 +11,8 @@ namespace {
 
 constexpr double kTwoPi = 6.283185307179586;
 constexpr double kHullMax = 0.6;       // local tests only on boxes at most this wide
-constexpr int kDepth = 10;             // halvings of a pair of boxes
-constexpr std::int64_t kBudget = 3000000;  // pair tests in all
+constexpr int kDepth = 16;             // halvings of a pair of boxes
+constexpr std::int64_t kBudget = 250000;  // pair tests in all
 
 std::vector<TrigPoly> local_polys(const KinematicMap& m) {
   std::vector<TrigPoly> p = {m.f(0), m.f(1), m.df(0, 0), m.df(0, 1), m.df(1, 0), m.df(1, 1)};
@@ -54,26 +54,14 @@ struct Sets {
   }
 };
 
-// Closed boxes that meet (on the torus for the axes that wrap).
-bool touch(const Box<3>& a, const Box<3>& b, int first, const std::array<bool, 3>& wraps, const Box<3>& dom) {
-  for (int k = first; k < 3; ++k) {
-    if (overlaps(a(k), b(k))) continue;
-    if (wraps[k] && ((hi(a(k)) == hi(dom(k)) && lo(b(k)) == lo(dom(k))) ||
-                     (hi(b(k)) == hi(dom(k)) && lo(a(k)) == lo(dom(k)))))
-      continue;
-    return false;
-  }
-  return true;
-}
-
 struct Prover {
   const CollisionAnalysis& a;
   LocalInjectivity local;
   std::int64_t budget = kBudget;
 
-  bool check(const Box<2>& b1, const Box<2>& b2, int s, int depth, bool same) {
+  bool check(const Box<2>& b1, const Box<2>& b2, int s, int depth, bool same, bool images_known = false) {
     if (--budget < 0) return false;
-    if (!images_meet(local.image(b1), local.image(b2))) return true;
+    if (!images_known && !images_meet(local.image(b1), local.image(b2))) return true;
     if (a.det_sign().sign(b1) == -s || a.det_sign().sign(b2) == -s) return true;
     const Box<2> l2 = lift_near(b2, b1);
     const Box<2> h = box_hull<2>(b1, l2);
@@ -101,27 +89,38 @@ std::string show(const Box<2>& b) {
 
 }  // namespace
 
-LocalInjectivity::LocalInjectivity(const KinematicMap& map) : bundle_(local_polys(map)) {}
+LocalInjectivity::LocalInjectivity(const KinematicMap& map)
+    : light_({map.f(0), map.f(1), map.df(0, 0), map.df(0, 1), map.df(1, 0), map.df(1, 1)}), bundle_(local_polys(map)) {}
 
+// The bundle's range of f over h, narrowed by the mean-value form f(m) + Df(h)(h − m)
+// (much tighter where the terms of ρ² cancel, near axis 1).
 Box<2> LocalInjectivity::image(const Box<2>& h) const {
   thread_local Harmonics hv;
-  evaluate_harmonics(bundle_.waves(), h(0), h(1), hv);
-  return Box<2>(bundle_.value(kF0, hv), bundle_.value(kF1, hv));
+  evaluate_harmonics(light_.waves(), h(0), h(1), hv);
+  const Interval f0 = light_.value(kF0, hv), f1 = light_.value(kF1, hv);
+  const Interval j00 = light_.value(kJ00, hv), j01 = light_.value(kJ01, hv);
+  const Interval j10 = light_.value(kJ10, hv), j11 = light_.value(kJ11, hv);
+  const double m0 = mid(h(0)), m1 = mid(h(1));
+  const Interval d0 = h(0) - Interval(m0), d1 = h(1) - Interval(m1);
+  evaluate_harmonics(light_.waves(), Interval(m0), Interval(m1), hv);
+  const Interval c0 = light_.value(kF0, hv) + j00 * d0 + j01 * d1;
+  const Interval c1 = light_.value(kF1, hv) + j10 * d0 + j11 * d1;
+  return Box<2>(narrower(f0, c0), narrower(f1, c1));
 }
 
 bool LocalInjectivity::regular(const Box<2>& h) const {
   thread_local Harmonics hv;
-  evaluate_harmonics(bundle_.waves(), h(0), h(1), hv);
-  const Interval d = bundle_.value(kJ00, hv) * bundle_.value(kJ11, hv) - bundle_.value(kJ01, hv) * bundle_.value(kJ10, hv);
+  evaluate_harmonics(light_.waves(), h(0), h(1), hv);
+  const Interval d = light_.value(kJ00, hv) * light_.value(kJ11, hv) - light_.value(kJ01, hv) * light_.value(kJ10, hv);
   return !contains_zero(d);
 }
 
 bool LocalInjectivity::fold_separates(const Box<2>& h) const {
   thread_local Harmonics hv;
   // Df at the centre, in double: ℓ, the left singular vector of its largest singular value.
-  evaluate_harmonics(bundle_.waves(), Interval(mid(h(0))), Interval(mid(h(1))), hv);
-  const double j00 = mid(bundle_.value(kJ00, hv)), j01 = mid(bundle_.value(kJ01, hv));
-  const double j10 = mid(bundle_.value(kJ10, hv)), j11 = mid(bundle_.value(kJ11, hv));
+  evaluate_harmonics(light_.waves(), Interval(mid(h(0))), Interval(mid(h(1))), hv);
+  const double j00 = mid(light_.value(kJ00, hv)), j01 = mid(light_.value(kJ01, hv));
+  const double j10 = mid(light_.value(kJ10, hv)), j11 = mid(light_.value(kJ11, hv));
   const double p = j00 * j00 + j01 * j01, q = j00 * j10 + j01 * j11, r = j10 * j10 + j11 * j11;
   const double lambda = 0.5 * (p + r) + std::sqrt(0.25 * (p - r) * (p - r) + q * q);
   double l0 = q, l1 = lambda - p;
@@ -179,40 +178,12 @@ InjectivityResult prove_injective_aspects(const CollisionAnalysis& a, const Coll
       for (const PavingBox& b : *list)
         if (b.det_sign != -s) boxes.push_back(b.box);
     const int n = static_cast<int>(boxes.size());
-    // Components of O_s: boxes that touch, found through a grid of cells.
+    // Components of O_s: boxes that meet (corners too).
     Sets sets(n);
-    const int cells = first == 0 ? 24 : 96;
-    const Box<3>& dom = a.domain();
-    auto cell = [&](int k, double v) {
-      const double l = lo(dom(k)), h = hi(dom(k));
-      return h > l ? std::clamp(static_cast<int>(std::floor((v - l) / (h - l) * cells)), 0, cells - 1) : 0;
-    };
-    std::vector<std::vector<int>> grid(static_cast<std::size_t>(std::pow(cells, 3 - first)));
-    for (int i = 0; i < n; ++i) {
-      std::array<int, 3> from{0, 0, 0}, to{0, 0, 0};
-      for (int k = first; k < 3; ++k) from[k] = cell(k, lo(boxes[i](k))), to[k] = cell(k, hi(boxes[i](k)));
-      for (int x = from[0]; x <= to[0]; ++x)
-        for (int y = from[1]; y <= to[1]; ++y)
-          for (int z = from[2]; z <= to[2]; ++z)
-            grid[first == 0 ? (static_cast<std::size_t>(x) * cells + y) * cells + z : static_cast<std::size_t>(y) * cells + z]
-                .push_back(i);
-    }
-    for (const auto& list : grid)
-      for (std::size_t i = 0; i < list.size(); ++i)
-        for (std::size_t j = i + 1; j < list.size(); ++j)
-          if (sets.find(list[i]) != sets.find(list[j]) && touch(boxes[list[i]], boxes[list[j]], first, a.wraps(), dom))
-            sets.join(list[i], list[j]);
-    for (int k = first; k < 3; ++k) {
-      if (!a.wraps()[k]) continue;
-      std::vector<int> low, high;
-      for (int i = 0; i < n; ++i) {
-        if (lo(boxes[i](k)) == lo(dom(k))) low.push_back(i);
-        if (hi(boxes[i](k)) == hi(dom(k))) high.push_back(i);
-      }
-      for (const int i : high)
-        for (const int j : low)
-          if (sets.find(i) != sets.find(j) && touch(boxes[i], boxes[j], first, a.wraps(), dom)) sets.join(i, j);
-    }
+    const std::vector<std::vector<int>> contacts =
+        box_contacts(boxes, std::vector<char>(n, 1), first, a.wraps(), a.domain(), true);
+    for (int i = 0; i < n; ++i)
+      for (const int j : contacts[i]) sets.join(i, j);
     std::vector<std::vector<int>> members(n);
     for (int i = 0; i < n; ++i) members[sets.find(i)].push_back(i);
     for (const auto& comp : members) {
@@ -242,7 +213,7 @@ InjectivityResult prove_injective_aspects(const CollisionAnalysis& a, const Coll
           if (lo(image[j](0)) > hi(image[i](0))) break;
           if (!overlaps(image[i](1), image[j](1))) continue;
           ++pairs_checked;
-          if (!prover.check(flat[i], flat[j], s, kDepth, i == j)) {
+          if (!prover.check(flat[i], flat[j], s, kDepth, i == j, true)) {
             res.detail = prover.budget < 0
                              ? "the injectivity proof ran out of budget after " + std::to_string(pairs_checked) + " box pairs"
                              : "boxes " + show(flat[i]) + " and " + show(flat[j]) +

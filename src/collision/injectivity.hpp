@@ -48,6 +48,7 @@ class LocalInjectivity {
   Box<2> image(const Box<2>& h) const;
 
  private:
+  TrigBundle light_;   // f (2), Df (4)
   TrigBundle bundle_;  // f (2), Df (4), second derivatives of f (6), det Df and its gradient (3)
 };
 

@@ -120,7 +120,18 @@ std::array<double, 2> closest_parameters(const D3& p0, const D3& p1, const D3& q
 
 PairTester::PairTester(const CollisionSpec& spec, const Parameters& params) : spec_(spec), chain_(params) {
   UpwardRounding up;
-  for (const auto& [i, j] : spec.pairs) pairs_.push_back({i, j, spec.solids[i].radius + spec.solids[j].radius});
+  for (const auto& [i, j] : spec.pairs) {
+    const CapsuleSpec& a = spec.solids[i];
+    const CapsuleSpec& b = spec.solids[j];
+    // Bodies 0 (fixed) … 3; joint k+1 turns bodies k+1 and beyond relative to body k.
+    const int ba = moving(a) ? static_cast<int>(a.body) : 0, bb = moving(b) ? static_cast<int>(b.body) : 0;
+    unsigned joints = 0;
+    for (int k = std::min(ba, bb); k < std::max(ba, bb); ++k) joints |= 1u << k;
+    // θ1 turns everything about axis 1: it changes nothing for a fixed capsule on the axis.
+    if ((joints & 1u) && !on_axis1(ba == 0 ? a : b)) joints |= 1u;
+    else joints &= ~1u;
+    pairs_.push_back({i, j, a.radius + b.radius, joints});
+  }
 }
 
 PairTester::OnBox::OnBox(const PairTester& tester) : t_(tester), solids_(tester.spec_.solids.size()) {}

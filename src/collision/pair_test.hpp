@@ -36,6 +36,9 @@ class PairTester {
   PairTester(const CollisionSpec& spec, const Parameters& params);
 
   int pair_count() const { return static_cast<int>(pairs_.size()); }
+  /// The joints (bit k: θ_{k+1}) the distance of the pair depends on: the joints between
+  /// the two bodies in the chain, and θ1 for a fixed capsule off axis 1 against a moving one.
+  unsigned joints_of(int pair) const { return pairs_[pair].joints; }
   const CollisionSpec& spec() const { return spec_; }
   const ChainMotion& chain() const { return chain_; }
 
@@ -70,6 +73,7 @@ class PairTester {
   struct Pair {
     int a, b;
     Interval radius;  // r_a + r_b
+    unsigned joints;  // see joints_of
   };
   const CollisionSpec& spec_;
   ChainMotion chain_;

@@ -65,7 +65,6 @@ void PavingProblem::emit(const PavingState& x, PavingClass kind, const PairMask&
 
 void PavingProblem::process(const PavingState& x, std::vector<PavingState>& children, SearchStats& stats) {
   PavingState next = x;
-  int axis_from = 1;  // a free box is bisected for the det sign only: over (θ2, θ3)
   if (!x.free) {
     on_box_.reset(x.box);
     PairMask colliding, unknown;
@@ -79,10 +78,24 @@ void PavingProblem::process(const PavingState& x, std::vector<PavingState>& chil
     const Box<2> joint(x.box(1), x.box(2));
     if (colliding.any()) return emit(x, PavingClass::Colliding, colliding, det_.sign(joint), stats);
     if (unknown.any()) {
-      double w = 0.0;
-      for (int i = first_axis_; i < 3; ++i) w = std::max(w, width(x.box(i)));
-      if (w < precision_) return emit(x, PavingClass::Undecided, unknown, det_.sign(joint), stats);
-      axis_from = first_axis_;
+      // Only the joints the undecided pairs depend on are cut (and measured).
+      unsigned joints = 0;
+      for (int p = 0; p < tester_.pair_count(); ++p)
+        if (unknown[p]) joints |= tester_.joints_of(p);
+      if (first_axis_ == 1) joints &= ~1u;
+      int axis = -1;
+      for (int i = first_axis_; i < 3; ++i)
+        if (((joints >> i) & 1u) && (axis < 0 || width(x.box(i)) > width(x.box(axis)))) axis = i;
+      if (axis < 0 || width(x.box(axis)) < precision_)
+        return emit(x, PavingClass::Undecided, unknown, det_.sign(joint), stats);
+      ++stats.bisections;
+      const auto halves = bisect<3>(x.box, axis);
+      PavingState a = next, b = next;
+      a.box = halves.first;
+      b.box = halves.second;
+      children.push_back(a);
+      children.push_back(b);
+      return;
     } else {
       next.free = true;
       next.free_pairs = 0;
@@ -93,8 +106,9 @@ void PavingProblem::process(const PavingState& x, std::vector<PavingState>& chil
     const int sign = det_.sign(joint);
     if (sign != 0 || max_width<2>(joint) < singular_precision_) return emit(x, PavingClass::Free, PairMask(), sign, stats);
   }
-  int axis = axis_from;
-  for (int i = axis_from; i < 3; ++i)
+  // A free box is cut for the det sign only: over (θ2, θ3).
+  int axis = 1;
+  for (int i = 1; i < 3; ++i)
     if (width(x.box(i)) > width(x.box(axis))) axis = i;
   ++stats.bisections;
   const auto halves = bisect<3>(x.box, axis);

@@ -106,6 +106,55 @@ int BoxIndex::enclosing(const Box<3>& b, const std::array<bool, 3>& wraps) const
   return -1;
 }
 
+std::vector<std::vector<int>> box_contacts(const std::vector<Box<3>>& boxes, const std::vector<char>& keep,
+                                           int first, const std::array<bool, 3>& wraps, const Box<3>& domain,
+                                           bool closed) {
+  const int n = static_cast<int>(boxes.size());
+  std::vector<std::vector<int>> adjacent(n);
+  auto meets = [&](const Interval& a, const Interval& b) {
+    return closed ? std::max(lo(a), lo(b)) <= std::min(hi(a), hi(b)) : positive_overlap(a, b);
+  };
+  for (int k = first; k < 3; ++k) {
+    const int j = k == first ? first + 1 : first;  // another axis to sort by
+    std::unordered_map<double, std::vector<int>> by_lo;
+    for (int i = 0; i < n; ++i)
+      if (keep[i]) by_lo[lo(boxes[i](k))].push_back(i);
+    std::unordered_map<double, double> widest;
+    for (auto& [v, list] : by_lo) {
+      std::sort(list.begin(), list.end(), [&](int a, int b) { return lo(boxes[a](j)) < lo(boxes[b](j)); });
+      double w = 0.0;
+      for (const int i : list) w = std::max(w, width(boxes[i](j)));
+      widest[v] = w;
+    }
+    for (int i = 0; i < n; ++i) {
+      if (!keep[i]) continue;
+      double v = hi(boxes[i](k));
+      if (wraps[k] && v == hi(domain(k))) v = lo(domain(k));
+      const auto it = by_lo.find(v);
+      if (it == by_lo.end()) continue;
+      const std::vector<int>& list = it->second;
+      const double from = lo(boxes[i](j)) - widest[v];
+      auto at = std::lower_bound(list.begin(), list.end(), from,
+                                 [&](int a, double x) { return lo(boxes[a](j)) < x; });
+      for (; at != list.end() && lo(boxes[*at](j)) <= hi(boxes[i](j)); ++at) {
+        const int b = *at;
+        if (b == i) continue;
+        bool rest = true;
+        for (int l = first; l < 3; ++l)
+          if (l != k && !meets(boxes[i](l), boxes[b](l))) rest = false;
+        if (!rest) continue;
+        adjacent[i].push_back(b);
+        adjacent[b].push_back(i);
+      }
+    }
+  }
+  for (auto& a : adjacent) {
+    std::sort(a.begin(), a.end());
+    a.erase(std::unique(a.begin(), a.end()), a.end());
+  }
+  return adjacent;
+}
+
 PostureGraph::PostureGraph(const std::vector<PavingBox>& free, int dimension, const std::array<bool, 3>& wraps,
                            const Box<3>& domain)
     : boxes_([&] {
@@ -116,45 +165,11 @@ PostureGraph::PostureGraph(const std::vector<PavingBox>& free, int dimension, co
       index_(boxes_, domain, dimension == 3 ? 0 : 1) {
   const int first = dimension == 3 ? 0 : 1;
   const int n = static_cast<int>(free.size());
-  adjacent_.assign(n, {});
-  for (int k = first; k < 3; ++k) {
-    const int j = k == first ? first + 1 : first;  // another axis to sort by
-    std::unordered_map<double, std::vector<int>> by_lo;
-    for (int i = 0; i < n; ++i)
-      if (free[i].det_sign != 0) by_lo[lo(free[i].box(k))].push_back(i);
-    std::unordered_map<double, double> widest;
-    for (auto& [v, list] : by_lo) {
-      std::sort(list.begin(), list.end(), [&](int a, int b) { return lo(free[a].box(j)) < lo(free[b].box(j)); });
-      double w = 0.0;
-      for (const int i : list) w = std::max(w, width(free[i].box(j)));
-      widest[v] = w;
-    }
-    for (int i = 0; i < n; ++i) {
-      if (free[i].det_sign == 0) continue;
-      double v = hi(free[i].box(k));
-      if (wraps[k] && v == hi(domain(k))) v = lo(domain(k));
-      const auto it = by_lo.find(v);
-      if (it == by_lo.end()) continue;
-      const std::vector<int>& list = it->second;
-      const double from = lo(free[i].box(j)) - widest[v];
-      auto at = std::lower_bound(list.begin(), list.end(), from,
-                                 [&](int a, double x) { return lo(free[a].box(j)) < x; });
-      for (; at != list.end() && lo(free[*at].box(j)) < hi(free[i].box(j)); ++at) {
-        const int b = *at;
-        if (b == i || free[b].det_sign != free[i].det_sign) continue;
-        bool rest = true;
-        for (int l = first; l < 3; ++l)
-          if (l != k && !positive_overlap(free[i].box(l), free[b].box(l))) rest = false;
-        if (!rest) continue;
-        adjacent_[i].push_back(b);
-        adjacent_[b].push_back(i);
-      }
-    }
-  }
-  for (auto& a : adjacent_) {
-    std::sort(a.begin(), a.end());
-    a.erase(std::unique(a.begin(), a.end()), a.end());
-  }
+  std::vector<char> keep(n);
+  for (int i = 0; i < n; ++i) keep[i] = free[i].det_sign != 0;
+  adjacent_ = box_contacts(boxes_, keep, first, wraps, domain, false);
+  for (int i = 0; i < n; ++i)
+    std::erase_if(adjacent_[i], [&](int b) { return free[b].det_sign != free[i].det_sign; });
   component_.assign(n, -1);
   for (int s = 0; s < n; ++s) {
     if (free[s].det_sign == 0 || component_[s] >= 0) continue;

@@ -64,6 +64,13 @@ class PostureGraph {
   BoxIndex index_;
 };
 
+/// For the boxes of a paving (disjoint interiors) marked in `keep`: the pairs that share a
+/// piece of face of positive measure, or with `closed`, that meet at all (corners too);
+/// across the ends of an axis that wraps. Adjacency lists, sorted.
+std::vector<std::vector<int>> box_contacts(const std::vector<Box<3>>& boxes, const std::vector<char>& keep,
+                                           int first_axis, const std::array<bool, 3>& wraps, const Box<3>& domain,
+                                           bool closed);
+
 /// a and b share a piece of face of positive measure (in the axes from `first_axis`),
 /// directly or across the ends of a domain axis that wraps.
 bool share_face(const Box<3>& a, const Box<3>& b, int first_axis, const std::array<bool, 3>& wraps,
