@@ -7,13 +7,13 @@ import argparse
 import os
 import sys
 
-from . import figures, sweep_map, tables
+from . import collision, figures, sweep_map, tables
 from .h5file import ThomFileError, load
 
 PROG = "thom_report"
 
 
-def report(path, out_dir):
+def report(path, out_dir, posture=None, theta1=None):
     """Writes every figure and table of `path` into out_dir; returns the paths."""
     result = load(path)
     stem = os.path.join(out_dir, result.name)
@@ -23,6 +23,10 @@ def report(path, out_dir):
         written += sweep_map.region_table(result).write(f"{stem}_regions")
     else:
         written += figures.save(figures.case_figure(result), f"{stem}_fig2")
+        analysis = collision.read(path)
+        if analysis is not None:
+            written += figures.save(collision.joint_figure(result, analysis, theta1), f"{stem}_collision")
+            written += figures.save(collision.robot_figure(result, analysis, posture), f"{stem}_robot")
     written += tables.summary_table(result).write(f"{stem}_table2")
     roots = tables.roots_table(result)
     written += _write_text(f"{stem}_roots.md", tables.roots_markdown(roots))
@@ -42,13 +46,25 @@ def main(argv=None):
     parser.add_argument("file", metavar="OUTPUT.h5", help="result file written by thom_mpi")
     parser.add_argument("-o", dest="out_dir", metavar="DIR", default=".",
                         help="folder for the figures and tables (default: current folder)")
+    parser.add_argument("--posture", metavar="T1,T2,T3", default=None,
+                        help="joint point of the robot picture (default: the posture-change certificate)")
+    parser.add_argument("--theta1", metavar="T", type=float, default=None,
+                        help="theta1 of the slice of a 3-D collision paving")
     args = parser.parse_args(argv)
+    posture = None
+    if args.posture is not None:
+        try:
+            posture = tuple(float(v) for v in args.posture.split(","))
+            if len(posture) != 3:
+                raise ValueError
+        except ValueError:
+            return _fail(args.posture, "--posture expects three numbers T1,T2,T3")
     try:
         os.makedirs(args.out_dir, exist_ok=True)
     except OSError as e:
         return _fail(args.out_dir, f"cannot create output folder ({e.strerror or e})")
     try:
-        for path in report(args.file, args.out_dir):
+        for path in report(args.file, args.out_dir, posture, args.theta1):
             print(path)
     except ThomFileError as e:
         return _fail(e.path, e.reason)

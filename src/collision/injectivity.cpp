@@ -111,8 +111,18 @@ Box<2> LocalInjectivity::image(const Box<2>& h) const {
 bool LocalInjectivity::regular(const Box<2>& h) const {
   thread_local Harmonics hv;
   evaluate_harmonics(light_.waves(), h(0), h(1), hv);
-  const Interval d = light_.value(kJ00, hv) * light_.value(kJ11, hv) - light_.value(kJ01, hv) * light_.value(kJ10, hv);
-  return !contains_zero(d);
+  const Interval a = light_.value(kJ00, hv), b = light_.value(kJ01, hv), c = light_.value(kJ10, hv),
+                 d = light_.value(kJ11, hv);
+  if (!contains_zero(a * d - b * c)) return true;
+  // Preconditioned: with R ≈ mid(Df)⁻¹, ‖I − R·Df(H)‖∞ < 1 makes R·A, hence A, nonsingular
+  // for every matrix A of the interval matrix.
+  const double ma = mid(a), mb = mid(b), mc = mid(c), md = mid(d), det = ma * md - mb * mc;
+  if (!(std::abs(det) > 0.0) || !std::isfinite(det)) return false;
+  const Interval r00(md / det), r01(-mb / det), r10(-mc / det), r11(ma / det);
+  const Interval e00 = Interval(1.0) - (r00 * a + r01 * c), e01 = -(r00 * b + r01 * d);
+  const Interval e10 = -(r10 * a + r11 * c), e11 = Interval(1.0) - (r10 * b + r11 * d);
+  const Interval row0 = Interval(mag(e00)) + Interval(mag(e01)), row1 = Interval(mag(e10)) + Interval(mag(e11));
+  return hi(row0) < 1.0 && hi(row1) < 1.0;
 }
 
 bool LocalInjectivity::fold_separates(const Box<2>& h) const {
