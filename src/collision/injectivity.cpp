@@ -64,6 +64,8 @@ struct Prover {
     if (!images_known && !images_meet(local.image(b1), local.image(b2))) return true;
     if (a.det_sign().sign(b1) == -s || a.det_sign().sign(b2) == -s) return true;
     const Box<2> l2 = lift_near(b2, b1);
+    Box<2> meet;
+    if (!same && !box_intersect<2>(b1, l2, meet) && local.separated(b1, l2)) return true;
     const Box<2> h = box_hull<2>(b1, l2);
     if (max_width<2>(h) <= kHullMax && (local.regular(h) || local.fold_separates(h))) return true;
     if (depth == 0) return false;
@@ -106,6 +108,27 @@ Box<2> LocalInjectivity::image(const Box<2>& h) const {
   const Interval c0 = light_.value(kF0, hv) + j00 * d0 + j01 * d1;
   const Interval c1 = light_.value(kF1, hv) + j10 * d0 + j11 * d1;
   return Box<2>(narrower(f0, c0), narrower(f1, c1));
+}
+
+bool LocalInjectivity::separated(const Box<2>& b1, const Box<2>& b2) const {
+  thread_local Harmonics hv;
+  evaluate_harmonics(light_.waves(), Interval(mid(b1(0))), Interval(mid(b1(1))), hv);
+  const double f10 = mid(light_.value(kF0, hv)), f11 = mid(light_.value(kF1, hv));
+  evaluate_harmonics(light_.waves(), Interval(mid(b2(0))), Interval(mid(b2(1))), hv);
+  const Interval l0(mid(light_.value(kF0, hv)) - f10), l1(mid(light_.value(kF1, hv)) - f11);
+  // ℓ·(f(x2) − f(x1)) = Σ_k ∫ over t ∈ T_k of ℓ·Df(x1 + t d)·d dt, d = x2 − x1 ∈ D; the
+  // points x1 + t d, t ∈ T_k, lie in b1 + T_k·D.
+  constexpr int kPieces = 8;
+  const Box<2> d(b2(0) - b1(0), b2(1) - b1(1));
+  Interval change(0.0);
+  for (int k = 0; k < kPieces; ++k) {
+    const Interval t = Interval(k, k + 1) / Interval(kPieces);
+    evaluate_harmonics(light_.waves(), b1(0) + t * d(0), b1(1) + t * d(1), hv);
+    const Interval g0 = l0 * light_.value(kJ00, hv) + l1 * light_.value(kJ10, hv);
+    const Interval g1 = l0 * light_.value(kJ01, hv) + l1 * light_.value(kJ11, hv);
+    change += (g0 * d(0) + g1 * d(1)) / Interval(kPieces);
+  }
+  return !contains_zero(change);
 }
 
 bool LocalInjectivity::regular(const Box<2>& h) const {

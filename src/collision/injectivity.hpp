@@ -7,7 +7,8 @@
 // or unknown; each component of F_s lies in one component of O_s (boxes that touch, even
 // at a corner; across ±π when a joint covers a whole turn). For every component K, every
 // pair of its boxes (projected on (θ2, θ3)) whose image enclosures meet is excluded:
-//   - the images of (sub-)boxes are disjoint, or s·det Df < 0 on one of them;
+//   - the images of (sub-)boxes are disjoint, or s·det Df < 0 on one of them, or the
+//     mean value theorem along a direction ℓ of the workspace separates them;
 //   - on a box H containing both (a box of skewed coordinates θ = N y around them) the
 //     interval matrix Df(H) is regular: f is one-to-one on H;
 //   - or the fold test on H: with g1 = ℓ·f (ℓ: the left singular vector of Df at the
@@ -46,6 +47,10 @@ class LocalInjectivity {
   bool fold_separates(const Box<2>& h) const;
   /// An enclosure of f(H).
   Box<2> image(const Box<2>& h) const;
+  /// Disjoint boxes b1, b2 (b2 lifted next to b1): with ℓ = f(m2) − f(m1) at their
+  /// centres, ℓ·(f(x2) − f(x1)) = ∫ ℓ·Df(x1 + t(x2 − x1))·(x2 − x1) dt, enclosed piece by
+  /// piece along t, excludes 0: no point of b1 has the image of one of b2.
+  bool separated(const Box<2>& b1, const Box<2>& b2) const;
 
  private:
   TrigBundle light_;   // f (2), Df (4)
