@@ -16,7 +16,7 @@ function(thom_add_gtest name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()
 
-foreach(area arith io driver reference solver analysis slurm integration bench)
+foreach(area arith io driver reference solver collision analysis slurm integration bench)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
     add_subdirectory(${area})
   endif()
