@@ -13,7 +13,7 @@ if(TARGET thom_mpi)
       "ANALYSIS_WORK=${CMAKE_CURRENT_BINARY_DIR}/work"
       "PYTHONDONTWRITEBYTECODE=1"
       "OMPI_ALLOW_RUN_AS_ROOT=1" "OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
-  foreach(name report minibex)
+  foreach(name report minibex collision_report)
     add_test(NAME analysis_${name}
              COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider
                      ${CMAKE_CURRENT_SOURCE_DIR}/test_${name}.py)

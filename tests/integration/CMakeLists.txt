@@ -42,3 +42,10 @@ add_test(NAME resume_worker_death
 set_tests_properties(resume_after_kill resume_bad_files resume_worker_death PROPERTIES
   TIMEOUT 300 LABELS "integration;resume")
 # ---- end of checkpoint and resume
+
+# ---- Collision analysis: identical paving and answers for 1, 2 and 4 ranks, kill -9 and
+# --resume, bad collision input
+add_test(NAME collision_ranks_resume
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/collision_test.py $<TARGET_FILE:thom_mpi>
+          ${MPIEXEC_EXECUTABLE} ${PROJECT_SOURCE_DIR}/jobs/cases ${CMAKE_CURRENT_BINARY_DIR}/collision)
+set_tests_properties(collision_ranks_resume PROPERTIES TIMEOUT 600 LABELS "integration;collision")
