@@ -27,7 +27,7 @@ def config_variant(src, dest, changes, drop_sections=()):
     with open(src) as f:
         lines = f.read().splitlines()
     for line in lines:
-        header = re.match(r"\s*\[(\w+)\]", line)
+        header = re.match(r"\s*\[([^\]]+)\]", line)
         if header:
             flush(section)
             section = header.group(1)
