@@ -20,10 +20,12 @@ add_library(thom_io STATIC
   job_config.cpp
   dh_table.cpp
   dh_section.cpp
+  collision_config.cpp
   parameter_index.cpp
   h5_handle.cpp
   h5_table.cpp
   result_layout.cpp
+  collision_layout.cpp
   result_writer.cpp
   result_reader.cpp
   check_writable.cpp

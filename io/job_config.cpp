@@ -13,6 +13,7 @@
 #include <fstream>
 
 #include "arith/decimal.hpp"
+#include "io/collision_config.hpp"
 #include "io/config_values.hpp"
 #include "io/ini_reader.hpp"
 #include "io/message_text.hpp"
@@ -201,7 +202,7 @@ JobConfig parse_config(const std::string& path, const std::string& text) {
   int manipulator_line = 0, dh_line = 0;
   std::vector<IniEntry> dh_entries;
   for (const IniSection& s : doc.sections) {
-    if (!listed(kSections, s.name) && s.name != "dh")
+    if (!listed(kSections, s.name) && s.name != "dh" && !is_collision_section(s.name))
       throw ConfigError(path, s.line, "[" + s.name + "]",
                         "unknown section (expected [manipulator], [search], [output], [sweep] or [dh])");
     if (s.name == "manipulator") manipulator_line = s.line;
@@ -229,6 +230,8 @@ JobConfig parse_config(const std::string& path, const std::string& text) {
       read_output(c, at, e.value);
     } else if (e.section == "dh") {
       dh_entries.push_back(e);
+    } else if (is_collision_section(e.section)) {
+      continue;  // read_collision, once the manipulator is known
     } else {
       read_sweep(c, at, e.value);
     }
@@ -244,6 +247,11 @@ JobConfig parse_config(const std::string& path, const std::string& text) {
       throw ConfigError(path, manipulator_line, std::string(Parameters::kNames[p]),
                         "missing (required in [manipulator])");
   check_together(c, path, line_of);
+  c.search.collision = read_collision(path, doc, c.manipulator);
+  if (c.search.collision && c.sweep.active())
+    for (const IniSection& s : doc.sections)
+      if (s.name == "sweep")
+        throw ConfigError(path, s.line, "[sweep]", "a collision analysis is for one manipulator, not a sweep");
   return c;
 }
 

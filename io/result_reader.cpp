@@ -9,6 +9,7 @@
 
 #include "io/h5_digest.hpp"
 #include "io/message_text.hpp"
+#include "io/collision_layout.hpp"
 #include "io/result_file.hpp"
 #include "io/result_layout.hpp"
 
@@ -42,6 +43,7 @@ class Reader {
     if (run_.is_sweep) read_sweep();
     run_.balance = read_balance(f_, "/balance");
     read_checkpoint();
+    read_collision(f_, run_);
     return std::move(run_);
   }
 

@@ -47,6 +47,8 @@ CaseAnalysis::CaseAnalysis(const Parameters& params, const SearchSettings& setti
       box_(std::make_unique<CaseSystems>(params, settings.search_nodes ? settings.cover_depth : 0)),
       im_(internal_motion_of(box_->map, settings)),
       domain_(settings.theta2, settings.theta3, im_.set_aside ? im_.bands : std::vector<Interval>{}) {
+  if (settings.collision)
+    collision_ = std::make_unique<CollisionAnalysis>(box_->map, settings.collision, settings.theta2, settings.theta3);
   if (!settings.search_cusps || im_.set_aside || !covers_circle(settings.theta2) || !covers_circle(settings.theta3))
     return;
   swept_ = interval_parameters(params);
@@ -113,6 +115,8 @@ std::vector<WorkItem> CaseAnalysis::initial_items(std::int32_t cell, std::uint64
       add_all(SearchKind::PairRegular, ordered(boxes));
     }
   }
+  if (collision_)
+    for (const FlatBox& b : collision_->item_boxes()) add(SearchKind::Collision, b);
   return items;
 }
 
@@ -140,6 +144,8 @@ void collect(const PairProblem& p, ItemResult& r) {
 }
 void collect(const BallRegularityProblem& p, ItemResult& r) { r.node_undecided = p.undecided; }
 void collect(const PairRegularityProblem& p, ItemResult& r) { r.pair_undecided = p.undecided; }
+void collect(const PavingProblem& p, ItemResult& r) { r.paving = p.boxes; }
+void forget(PavingProblem& p) { p.boxes.clear(); }
 void forget(CuspProblem& p) { p.cusps.clear(), p.undecided.clear(); }
 void forget(RegularityProblem& p) { p.undecided.clear(); }
 void forget(NodeProblem& p) { p.roots.clear(), p.undecided.clear(); }
@@ -162,14 +168,28 @@ struct ItemRunner::Search {
 
 namespace {
 
+// A search's boxes to and from FlatBox: an N-D box, or a collision box and what it
+// inherits (collision/paving.hpp).
+template <class B>
+struct FlatCodec {
+  static constexpr int N = B::RowsAtCompileTime;
+  static B from(const FlatBox& f) { return unflatten<N>(f); }
+  static FlatBox to(const B& b) { return flatten<N>(b); }
+};
+template <>
+struct FlatCodec<PavingState> {
+  static PavingState from(const FlatBox& f) { return unflatten_paving(f); }
+  static FlatBox to(const PavingState& b) { return flatten(b); }
+};
+
 template <class Problem>
 struct Searcher final : ItemRunner::Search {
-  static constexpr int N = Problem::BoxType::RowsAtCompileTime;
+  using Codec = FlatCodec<typename Problem::BoxType>;
   Problem problem;
   BranchAndBound<Problem> bb;
   template <class... Args>
   Searcher(const std::vector<FlatBox>& boxes, Args&&... args) : problem(std::forward<Args>(args)...), bb(problem) {
-    for (const FlatBox& b : boxes) bb.push(unflatten<N>(b));
+    for (const FlatBox& b : boxes) bb.push(Codec::from(b));
   }
   void run(std::size_t budget) override { bb.run(budget); }
   std::size_t pending() const override { return bb.pending(); }
@@ -181,7 +201,7 @@ struct Searcher final : ItemRunner::Search {
   void forget() override { thom::forget(problem); }
   static std::vector<FlatBox> flat(const std::vector<typename Problem::BoxType>& boxes) {
     std::vector<FlatBox> out;
-    for (const auto& b : boxes) out.push_back(flatten<N>(b));
+    for (const auto& b : boxes) out.push_back(Codec::to(b));
     return out;
   }
 };
@@ -223,6 +243,13 @@ ItemRunner::ItemRunner(const CaseAnalysis& a, const WorkItem& item) : item_(item
     case SearchKind::PairRegular:
       search_ = searcher<PairRegularityProblem>(item, continuation(), a.parameters(), a.swept(), precision);
       break;
+    case SearchKind::Collision: {
+      const CollisionAnalysis* c = a.collision();
+      if (!c) throw std::invalid_argument("a Collision item for a case without collision analysis");
+      search_ = searcher<PavingProblem>(item, c->tester(), c->det_sign(), c->spec().precision,
+                                        c->spec().det_precision(), c->uses_theta1());
+      break;
+    }
   }
   if (!search_) throw std::invalid_argument("an item of unknown kind");
 }

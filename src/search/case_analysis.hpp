@@ -7,6 +7,7 @@
 #include <memory>
 #include <optional>
 
+#include "collision/collision_analysis.hpp"
 #include "model/kinematic_map.hpp"
 #include "search/internal_motion.hpp"
 #include "search/joint_domain.hpp"
@@ -48,6 +49,8 @@ class CaseAnalysis {
   const CuspSystem& cusp_system() const { return box_->cusp; }
   const BallSystem& ball_system() const { return box_->ball; }
   const MapReadings& readings() const { return box_->readings; }
+  /// The collision paving of the case, when the settings ask for one (else null).
+  const CollisionAnalysis* collision() const { return collision_.get(); }
 
   /// Counts of this parameter box by continuation (regularity_search.hpp for cusps,
   /// node_regularity.hpp for nodes): when the box has one or two wide parameters, no
@@ -79,6 +82,7 @@ class CaseAnalysis {
   std::optional<std::array<int, 2>> swept_;  // set: by continuation
   std::unique_ptr<CaseSystems> centre_;
   SearchSettings centre_settings_;
+  std::unique_ptr<CollisionAnalysis> collision_;
 };
 
 /// A work item being searched, in slices, able to hand part of its boxes to another

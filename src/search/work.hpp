@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "collision/paving_box.hpp"
 #include "search/records.hpp"
 #include "search/stats.hpp"
 
@@ -16,9 +17,10 @@ namespace thom {
 /// (θ2, θ3, q1, q2) of J × P where the cusp system must be regular (cusp counts over a
 /// parameter box by continuation, regularity_search.hpp). NodeRegular, PairRegular:
 /// boxes (ball or pair coordinates, q1, q2) where the ball system and system (3) must
-/// be regular (node counts by continuation, node_regularity.hpp).
-enum class SearchKind : int { Cusp = 0, Node = 1, Pair = 2, Regular = 3, NodeRegular = 4, PairRegular = 5 };
-constexpr int kLastSearchKind = 5;
+/// be regular (node counts by continuation, node_regularity.hpp). Collision: boxes of the
+/// collision paving, (θ1, θ2, θ3) and their inherited state (collision/paving.hpp).
+enum class SearchKind : int { Cusp = 0, Node = 1, Pair = 2, Regular = 3, NodeRegular = 4, PairRegular = 5, Collision = 6 };
+constexpr int kLastSearchKind = 6;
 
 /// A box of up to kFlatDims dimensions as (lo, hi) pairs (unused ones zero).
 constexpr int kFlatDims = 6;
@@ -54,6 +56,7 @@ struct ItemResult {
   std::vector<BallRoot> pair_roots;            // (a, b) boxes of system (3)
   std::vector<UndecidedBox<4>> node_undecided;  // ball boxes (m2, m3, r, φ)
   std::vector<UndecidedBox<4>> pair_undecided;  // pair boxes (θ2, θ3 of a, of b)
+  std::vector<PavingBox> paving;                // boxes of the collision paving
   SearchStats stats;
   double seconds = 0.0;
 };

@@ -62,3 +62,10 @@ foreach(item IN ITEMS "1_temp_output:item1" "2_sigterm_setup:item2_sigterm_and" 
   set_tests_properties(hardening_${name} PROPERTIES ENVIRONMENT "${HARDENING_ENV}" TIMEOUT 300
                        LABELS "integration;hardening")
 endforeach()
+
+# ---- Collision analysis: identical paving and answers for 1, 2 and 4 ranks, kill -9 and
+# --resume, bad collision input
+add_test(NAME collision_ranks_resume
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/collision_test.py $<TARGET_FILE:thom_mpi>
+          ${MPIEXEC_EXECUTABLE} ${PROJECT_SOURCE_DIR}/jobs/cases ${CMAKE_CURRENT_BINARY_DIR}/collision)
+set_tests_properties(collision_ranks_resume PROPERTIES TIMEOUT 600 LABELS "integration;collision")
