@@ -1,20 +1,14 @@
-# thom_mpi: the master/worker driver over Boost.MPI.
-add_library(thom_driver STATIC
-  cell_order.cpp
-  job_state.cpp
+# The serial driver layer (no MPI): mpi/driver/.
+add_subdirectory(driver)
+
+# thom_parallel: the master/worker protocol over Boost.MPI (PROTOCOL.md).
+add_library(thom_parallel STATIC
   master.cpp
-  merge.cpp
-  progress.cpp
-  signals.cpp
-  summary.cpp
-  verification.cpp
   worker.cpp
 )
-target_include_directories(thom_driver PUBLIC ${PROJECT_SOURCE_DIR})
-target_compile_definitions(thom_driver PUBLIC THOM_VERSION="${PROJECT_VERSION}")
-target_link_libraries(thom_driver PUBLIC thom_io thom_core Boost::mpi Boost::serialization MPI::MPI_CXX)
+target_link_libraries(thom_parallel PUBLIC thom_driver Boost::mpi Boost::serialization MPI::MPI_CXX)
 
 add_executable(thom_mpi main.cpp)
-target_link_libraries(thom_mpi PRIVATE thom_driver)
+target_link_libraries(thom_mpi PRIVATE thom_parallel)
 # build/thom_mpi, where the README and the job scripts look for it.
 set_target_properties(thom_mpi PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

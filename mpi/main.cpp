@@ -20,11 +20,11 @@
 #include "io/job_config.hpp"
 #include "io/minibex.hpp"
 #include "io/result_file.hpp"
+#include "mpi/driver/merge.hpp"
+#include "mpi/driver/signals.hpp"
+#include "mpi/driver/summary.hpp"
 #include "mpi/master.hpp"
-#include "mpi/merge.hpp"
 #include "mpi/protocol.hpp"
-#include "mpi/signals.hpp"
-#include "mpi/summary.hpp"
 #include "mpi/worker.hpp"
 
 namespace {

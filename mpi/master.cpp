@@ -12,9 +12,9 @@
 #include <boost/mpi.hpp>
 
 #include "io/result_file.hpp"
-#include "mpi/progress.hpp"
+#include "mpi/driver/progress.hpp"
+#include "mpi/driver/signals.hpp"
 #include "mpi/protocol.hpp"
-#include "mpi/signals.hpp"
 
 namespace thom {
 namespace {

@@ -7,7 +7,7 @@
 
 #include <boost/mpi/communicator.hpp>
 
-#include "mpi/job_state.hpp"
+#include "mpi/driver/job_state.hpp"
 
 namespace thom {
 

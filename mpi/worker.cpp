@@ -9,8 +9,8 @@
 
 #include <boost/mpi.hpp>
 
+#include "mpi/driver/verification.hpp"
 #include "mpi/protocol.hpp"
-#include "mpi/verification.hpp"
 #include "search/case_analysis.hpp"
 
 namespace thom {

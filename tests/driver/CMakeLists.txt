@@ -1,4 +1,4 @@
-# driver: the job bookkeeping of mpi/ (JobState, verification, summary) without MPI.
+# driver: the serial driver layer mpi/driver/ (JobState, verification, summary), no MPI.
 if(TARGET thom_driver)
   thom_add_gtest(test_driver_verification SOURCES test_verification.cpp LIBS thom_driver)
 endif()

@@ -10,9 +10,9 @@
 #include <sstream>
 
 #include "io/result_file.hpp"
-#include "mpi/job_state.hpp"
-#include "mpi/summary.hpp"
-#include "mpi/verification.hpp"
+#include "mpi/driver/job_state.hpp"
+#include "mpi/driver/summary.hpp"
+#include "mpi/driver/verification.hpp"
 
 using namespace thom;
 

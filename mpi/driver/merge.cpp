@@ -1,4 +1,4 @@
-#include "mpi/merge.hpp"
+#include "mpi/driver/merge.hpp"
 
 #include <algorithm>
 #include <cstdio>
@@ -6,8 +6,8 @@
 
 #include "io/job_config.hpp"
 #include "io/result_file.hpp"
-#include "mpi/cell_order.hpp"
-#include "mpi/summary.hpp"
+#include "mpi/driver/cell_order.hpp"
+#include "mpi/driver/summary.hpp"
 
 namespace thom {
 

@@ -4,7 +4,7 @@
 
 #include <chrono>
 
-#include "mpi/job_state.hpp"
+#include "mpi/driver/job_state.hpp"
 
 namespace thom {
 

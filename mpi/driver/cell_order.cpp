@@ -1,4 +1,4 @@
-#include "mpi/cell_order.hpp"
+#include "mpi/driver/cell_order.hpp"
 
 #include <algorithm>
 #include <numeric>

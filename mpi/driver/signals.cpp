@@ -1,4 +1,4 @@
-#include "mpi/signals.hpp"
+#include "mpi/driver/signals.hpp"
 
 #include <csignal>
 

@@ -1,4 +1,4 @@
-#include "mpi/progress.hpp"
+#include "mpi/driver/progress.hpp"
 
 #include <unistd.h>
 

@@ -1,10 +1,10 @@
-#include "mpi/job_state.hpp"
+#include "mpi/driver/job_state.hpp"
 
 #include <algorithm>
 #include <stdexcept>
 
-#include "mpi/cell_order.hpp"
-#include "mpi/verification.hpp"
+#include "mpi/driver/cell_order.hpp"
+#include "mpi/driver/verification.hpp"
 #include "search/sweep.hpp"
 
 #ifndef THOM_VERSION

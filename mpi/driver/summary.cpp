@@ -1,4 +1,4 @@
-#include "mpi/summary.hpp"
+#include "mpi/driver/summary.hpp"
 
 #include <cstdio>
 #include <map>
@@ -7,7 +7,7 @@
 
 #include "io/job_config.hpp"
 #include "io/parameter_index.hpp"
-#include "mpi/verification.hpp"
+#include "mpi/driver/verification.hpp"
 
 namespace thom {
 namespace {

@@ -1,4 +1,4 @@
-#include "mpi/verification.hpp"
+#include "mpi/driver/verification.hpp"
 
 #include <algorithm>
 #include <bit>

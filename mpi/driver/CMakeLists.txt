@@ -1,0 +1,16 @@
+# thom_driver: the serial driver layer, free of MPI (no MPI header, no MPI library):
+# the job's bookkeeping (JobState: cells, queue, running items, refinement,
+# verification), the canonical cell order, the summary, --merge, progress lines and stop
+# signals. The parallel layer (mpi/) and the tests build on it.
+add_library(thom_driver STATIC
+  cell_order.cpp
+  job_state.cpp
+  merge.cpp
+  progress.cpp
+  signals.cpp
+  summary.cpp
+  verification.cpp
+)
+target_include_directories(thom_driver PUBLIC ${PROJECT_SOURCE_DIR})
+target_compile_definitions(thom_driver PUBLIC THOM_VERSION="${PROJECT_VERSION}")
+target_link_libraries(thom_driver PUBLIC thom_io thom_core)
