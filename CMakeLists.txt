@@ -14,7 +14,7 @@ set(CMAKE_CXX_FLAGS_RELEASE "-O2")
 # reassociate or contract floating-point expressions.
 add_compile_options(-frounding-math -fno-fast-math -ffp-contract=off -Wall -Wextra)
 
-find_package(Boost 1.74 REQUIRED COMPONENTS mpi serialization program_options)
+find_package(Boost 1.74 REQUIRED COMPONENTS mpi serialization)
 find_package(MPI REQUIRED COMPONENTS CXX)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(HDF5 REQUIRED COMPONENTS C)
