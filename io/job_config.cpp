@@ -18,9 +18,9 @@ namespace thom {
 namespace {
 
 constexpr std::array<const char*, 4> kSections = {"manipulator", "search", "output", "sweep"};
-constexpr std::array<const char*, 9> kSearchKeys = {
+constexpr std::array<const char*, 10> kSearchKeys = {
     "theta2", "theta3", "cusp_precision", "node_precision", "band_width",
-    "newton", "cusps", "nodes", "singular_set_precision"};
+    "newton", "cusps", "nodes", "singular_set_precision", "item_budget"};
 constexpr std::array<const char*, 3> kOutputKeys = {"file", "flush_seconds", "checkpoint_seconds"};
 constexpr int kRequired = 4;  // d2, d3, d4, r2 (the first four of Parameters::kNames)
 
@@ -76,6 +76,7 @@ void read_search(JobConfig& c, const ConfigSite& at, const std::string& v) {
   else if (k == "cusps") s.search_cusps = read_yes_no(at, v);
   else if (k == "nodes") s.search_nodes = read_yes_no(at, v);
   else if (k == "singular_set_precision") c.singular_set_precision = read_positive(at, v);
+  else if (k == "item_budget") c.item_budget = static_cast<std::uint64_t>(read_integer(at, v, 0));
   else unknown_key(at, "search");
 }
 

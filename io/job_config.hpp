@@ -3,6 +3,7 @@
 // naming the file, the line and the key.
 #pragma once
 
+#include <cstdint>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -19,6 +20,8 @@ struct JobConfig {
   Parameters manipulator;
   SearchSettings search;
   double singular_set_precision = 0.0;  // 0: no singular-set covering in the output
+  std::uint64_t item_budget = 20000;    // [search] item_budget: boxes a work unit may process
+                                        // before it is cut and its rest queued; 0: no budget
   std::string output;                   // [output] file; empty: <config stem>.h5
   double flush_seconds = 10.0;          // result file rewritten at least this often
   double checkpoint_seconds = 60.0;     // outstanding work saved at least this often

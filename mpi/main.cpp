@@ -4,7 +4,8 @@
 //   thom_mpi --resume OUTPUT.h5 [--quiet]
 //   thom_mpi --merge OUTPUT.h5 SLICE.h5...
 //
-// Rank 0 is the master; with one rank (or without mpirun) it searches itself.
+// Rank 0 is the master (mpi/master.hpp, protocol: mpi/PROTOCOL.md); with one rank (or
+// without mpirun) it runs the serial driver (mpi/driver/serial_run.hpp).
 // Exit status: 0 done; 2 bad input; 3 done, but a verification design ([sweep] verify)
 // disagrees with its proved cell; 128 + signal (or 1) interrupted.
 #include <cstdio>
@@ -21,10 +22,11 @@
 #include "io/minibex.hpp"
 #include "io/result_file.hpp"
 #include "mpi/driver/merge.hpp"
+#include "mpi/driver/run_file.hpp"
+#include "mpi/driver/serial_run.hpp"
 #include "mpi/driver/signals.hpp"
 #include "mpi/driver/summary.hpp"
 #include "mpi/master.hpp"
-#include "mpi/protocol.hpp"
 #include "mpi/worker.hpp"
 
 namespace {
@@ -120,6 +122,93 @@ bool launched_by_mpi() {
   return false;
 }
 
+// What rank 0 decided after reading the command line and the input, before any file is
+// touched; every rank learns it. Only Run involves the workers.
+enum class Action : int {
+  Exit = 0,            // done already (help, version, Minibex export) or bad input: exit with `status`
+  Merge = 1,           // --merge, on rank 0 alone
+  ShowComplete = 2,    // --resume of a complete file: its summary, nothing to run
+  Run = 3,             // a new or resumed run
+};
+
+struct Plan {
+  Action action = Action::Exit;
+  int status = 0;  // Action::Exit
+  Args args;
+  thom::JobConfig config;
+  std::optional<thom::RunRecord> resumed;
+  std::string output;
+};
+
+// Rank 0 validates everything before any file is touched.
+Plan plan(int argc, char** argv) {
+  Plan p;
+  try {
+    p.args = parse_args(argc, argv);
+    const Args& a = p.args;
+    switch (a.mode) {
+      case Args::Help:
+        std::cout << kUsage;
+        return p;
+      case Args::Version:
+        std::cout << "thom_mpi " << THOM_VERSION << "\n";
+        return p;
+      case Args::ExportMinibex:  // no search: write the systems and stop
+        for (const auto& path : thom::export_minibex(thom::load_config(a.config), a.export_dir))
+          std::cout << path << "\n";
+        return p;
+      case Args::Merge:
+        p.action = Action::Merge;
+        return p;
+      case Args::Resume:
+        p.resumed = thom::read_run_file(a.resume);
+        p.config = thom::parse_config(p.resumed->config_path, p.resumed->config_text);
+        p.output = a.resume;
+        thom::check_writable(p.output);
+        p.action = p.resumed->status == "complete" ? Action::ShowComplete : Action::Run;
+        return p;
+      case Args::Run:
+        p.config = thom::load_config(a.config);
+        if (a.sliced && !p.config.sweep.active())
+          throw UsageError{"--slice: " + a.config + " has no [sweep] section"};
+        p.output = a.output.empty() ? default_output(p.config) : a.output;
+        thom::check_writable(p.output);
+        p.action = Action::Run;
+        return p;
+    }
+  } catch (const UsageError& e) {
+    std::fprintf(stderr, "thom_mpi: %s\n%s", e.message.c_str(), kUsage);
+    p.status = 2;
+  } catch (const thom::ConfigError& e) {
+    std::fprintf(stderr, "thom_mpi: %s\n", e.what());
+    p.status = 2;
+  } catch (const thom::FileError& e) {
+    std::fprintf(stderr, "thom_mpi: %s\n", e.what());
+    p.status = 2;
+  }
+  p.action = Action::Exit;
+  return p;
+}
+
+// Rank 0 of a run: the serial driver on one rank, else the master (mpi/PROTOCOL.md).
+int run_job(const mpi::communicator* world, Plan& p) {
+  thom::install_stop_handlers();
+  const int ranks = world ? world->size() : 1;
+  thom::JobState job = p.resumed ? thom::JobState(p.config, std::move(*p.resumed))
+                                 : thom::JobState(p.config, p.args.slice);
+  thom::RunFile file(job, p.output, ranks);
+  thom::RunOutcome outcome;
+  if (ranks == 1) {
+    outcome = thom::run_serial(job, file, p.args.quiet);
+  } else {
+    thom::MasterOptions opt;
+    opt.quiet = p.args.quiet;
+    outcome = thom::Master(*world, job, file, opt).run();
+  }
+  if (outcome.end == thom::RunOutcome::End::Complete) thom::print_summary(std::cout, file.record(), p.output);
+  return thom::exit_status(outcome, file.record());  // 3 when a verification design disagrees
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -131,86 +220,34 @@ int main(int argc, char** argv) {
   }
   const mpi::communicator* world = mpi_world ? &*mpi_world : nullptr;
   const bool master = !world || world->rank() == 0;
-  const int ranks = world ? world->size() : 1;
-  auto broadcast = [&](auto& value) {
-    if (world) mpi::broadcast(*world, value, 0);
-  };
 
-  // Rank 0 validates everything before any file is touched; all ranks then agree.
-  int status = 0;
-  Args args;
-  thom::JobConfig config;
-  std::optional<thom::RunRecord> resumed;
-  std::string output;
-  if (master) {
-    try {
-      args = parse_args(argc, argv);
-      if (args.mode == Args::Help) {
-        std::cout << kUsage;
-        status = -1;
-      } else if (args.mode == Args::Version) {
-        std::cout << "thom_mpi " << THOM_VERSION << "\n";
-        status = -1;
-      } else if (args.mode == Args::ExportMinibex) {  // no search: write the systems and stop
-        for (const auto& path : thom::export_minibex(thom::load_config(args.config), args.export_dir))
-          std::cout << path << "\n";
-        status = -1;
-      } else if (args.mode == Args::Merge) {
-        status = -2;
-      } else if (args.mode == Args::Resume) {
-        resumed = thom::read_run_file(args.resume);
-        config = thom::parse_config(resumed->config_path, resumed->config_text);
-        output = args.resume;
-        thom::check_writable(output);
-      } else {
-        config = thom::load_config(args.config);
-        if (args.sliced && !config.sweep.active())
-          throw UsageError{"--slice: " + args.config + " has no [sweep] section"};
-        output = args.output.empty() ? default_output(config) : args.output;
-        thom::check_writable(output);
-      }
-    } catch (const UsageError& e) {
-      std::fprintf(stderr, "thom_mpi: %s\n%s", e.message.c_str(), kUsage);
-      status = 2;
-    } catch (const thom::ConfigError& e) {
-      std::fprintf(stderr, "thom_mpi: %s\n", e.what());
-      status = 2;
-    } catch (const thom::FileError& e) {
-      std::fprintf(stderr, "thom_mpi: %s\n", e.what());
-      status = 2;
-    }
+  Plan p;
+  if (master) p = plan(argc, argv);
+  int decided[2] = {static_cast<int>(p.action), p.status};
+  if (world) mpi::broadcast(*world, decided, 2, 0);
+  const Action action = static_cast<Action>(decided[0]);
+  switch (action) {
+    case Action::Exit:
+      return decided[1];
+    case Action::Merge:
+      return master ? thom::merge_slices(p.args.output, p.args.merge_inputs) : 0;
+    case Action::ShowComplete:
+      if (!master) return 0;
+      std::cerr << "thom_mpi: " << p.output << " is complete; nothing to resume\n";
+      thom::print_summary(std::cout, *p.resumed, p.output);
+      return thom::exit_status(*p.resumed);
+    case Action::Run:
+      break;
   }
-  broadcast(status);
-  if (status == -2) return master ? thom::merge_slices(args.output, args.merge_inputs) : 0;
-  if (status == -1) return 0;
-  if (status != 0) return status;
-
-  std::string cfg_path = config.path, cfg_text = config.text;
-  broadcast(cfg_path);
-  broadcast(cfg_text);
+  // Workers get the job's configuration (its text, parsed again) and serve the master.
+  std::string cfg_path = p.config.path, cfg_text = p.config.text;
+  if (world) {
+    mpi::broadcast(*world, cfg_path, 0);
+    mpi::broadcast(*world, cfg_text, 0);
+  }
   if (!master) {
     thom::install_stop_handlers();  // the master decides when the job ends
     return thom::run_worker(*world, thom::parse_config(cfg_path, cfg_text));
   }
-
-  thom::install_stop_handlers();
-  if (resumed && resumed->status == "complete") {
-    std::cerr << "thom_mpi: " << output << " is complete; nothing to resume\n";
-    thom::print_summary(std::cout, *resumed, output);
-    for (int i = 1; i < ranks; ++i) {
-      thom::protocol::Hello h;
-      world->recv(i, thom::protocol::kHello, h);
-      world->send(i, thom::protocol::kStop);
-    }
-    return thom::exit_status(*resumed);
-  }
-  thom::JobState job = resumed ? thom::JobState(config, std::move(*resumed)) : thom::JobState(config, args.slice);
-  thom::MasterOptions opt;
-  opt.output = output;
-  opt.quiet = args.quiet;
-  thom::Master m(world, job, opt);
-  const int code = m.run();
-  if (code != 0) return code;
-  thom::print_summary(std::cout, m.record(), output);
-  return thom::exit_status(m.record());  // 3 when a verification design disagrees
+  return run_job(world, p);
 }

@@ -3,16 +3,16 @@
 #include <signal.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
-#include <cstdio>
-#include <deque>
+#include <cmath>
+#include <cstdlib>
 #include <fstream>
+#include <stdexcept>
 #include <thread>
 
 #include <boost/mpi.hpp>
 
-#include "io/result_file.hpp"
-#include "mpi/driver/progress.hpp"
 #include "mpi/driver/signals.hpp"
 #include "mpi/protocol.hpp"
 
@@ -20,11 +20,12 @@ namespace thom {
 namespace {
 
 namespace mpi = boost::mpi;
-constexpr std::size_t kSlice = 256;
 
-double now_seconds() {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
-}
+// The master's nap when its mailbox is empty. Workers hold their next batch, so it costs
+// them nothing; on a machine with fewer cores than ranks every wake-up preempts a worker.
+constexpr std::chrono::microseconds kNap{1000};
+// A worker that refused to donate is not asked again for this long.
+constexpr double kRefusalPause = 0.02;
 
 // A process of this host that no longer runs (gone, or a zombie waiting to be reaped).
 bool process_gone(int pid) {
@@ -36,240 +37,242 @@ bool process_gone(int pid) {
   return state == "Z" || state == "X";
 }
 
-// A worker holds up to kDepth items: the one it runs and the next ones, already in its
-// mailbox, so that it never waits a round trip between two items (many sweep items take
-// 0.1 ms, less than the master's nap). Measured (tests/bench/run_scaling, 400 cells, 2
-// workers, over serial / over 1 worker): one item per request 1.44x / 2.1x (1 worker
-// then 47% slower than serial), depth 2 and a 0.3 ms nap 1.31x / 1.49x, depth 8 and a
-// 1 ms nap 1.51x / 1.87x. Items and results
-// travel in order between two ranks, so results arrive in the order the items were sent
-// and a Donation always concerns the front item.
-constexpr std::size_t kDepth = 8;
-// The master's nap when its mailbox is empty. Workers hold their next item, so it costs
-// them nothing; on a machine with fewer cores than ranks every wake-up preempts a worker.
-constexpr std::chrono::microseconds kNap{1000};
-
-struct WorkerState {
-  int pid = 0;
-  std::string host;
-  std::deque<std::uint64_t> items;  // front: running; then sent and not started
-  bool ready = false;               // said Hello
-  bool asked = false;                 // a DonateAsk is unanswered
-  double idle_since = 0.0, last_heard = 0.0, refused_at = -1e9, item_since = 0.0;
-  std::uint64_t live_boxes = 0, pending = 0;
-};
-
 }  // namespace
 
-Master::Master(const mpi::communicator* world, JobState& job, MasterOptions options)
-    : world_(world), job_(job), options_(std::move(options)) {
-  balance_.ranks.resize(ranks());
+Master::Master(const mpi::communicator& world, JobState& job, RunFile& file, MasterOptions options)
+    : world_(world), job_(job), file_(file), options_(options), progress_(options.quiet), workers_(world.size()) {
+  const double t0 = steady_seconds();
+  for (Worker& w : workers_) w.last_heard = w.idle_since = t0;
 }
 
-double Master::elapsed() const { return now_seconds() - start_; }
-
-void Master::write(const std::string& status) {
-  record_ = job_.snapshot(status, elapsed(), ranks(), balance_);
-  write_run_file(options_.output, record_);
-  last_write_ = now_seconds();
-}
-
-void Master::maybe_write() {
-  const JobConfig& c = job_.config();
-  if (now_seconds() - last_write_ >= std::min(c.flush_seconds, c.checkpoint_seconds)) write("running");
-}
-
-int Master::interrupted(int signal, const std::string& why) {
-  write("interrupted");
-  std::fprintf(stderr, "\nthom: %s; checkpoint written to %s (resume with: thom_mpi --resume %s)\n",
-               why.c_str(), options_.output.c_str(), options_.output.c_str());
-  return signal > 0 ? 128 + signal : 1;
-}
-
-int Master::run() {
-  start_ = now_seconds();
-  write("running");
-  return ranks() == 1 ? run_serial() : run_distributed();
-}
-
-int Master::run_serial() {
-  ProgressReporter progress(options_.quiet);
-  RankBalance& me = balance_.ranks[0];
-  while (job_.has_queued()) {
-    const WorkItem item = job_.pop();
-    ItemRunner runner(job_.analysis(item.cell), item);
-    while (!runner.step(kSlice)) {
-      if (const int sig = stop_requested()) {
-        progress.finish();
-        return interrupted(sig, "interrupted by signal " + std::to_string(sig));
-      }
-      maybe_write();
-      progress.update(job_.progress(), runner.stats().boxes, elapsed());
-    }
-    const ItemResult r = runner.result();
-    me.boxes += r.stats.boxes;
-    me.busy_seconds += r.seconds;
-    ++me.items;
-    job_.complete(item.id, r);
-    maybe_write();
-  }
-  progress.finish();
-  write("complete");
-  return 0;
-}
-
-int Master::run_distributed() {
-  ProgressReporter progress(options_.quiet);
-  const int n = world_->size();
-  std::vector<WorkerState> w(n);
-  const double t0 = now_seconds();
-  for (int i = 1; i < n; ++i) w[i].last_heard = w[i].idle_since = t0;
-  int asks_outstanding = 0;
-  double last_progress = -1e9;
-
-  auto gone_workers = [&] {
-    std::string names;
-    char host[256] = {};
-    gethostname(host, sizeof host - 1);
-    for (int i = 1; i < n; ++i)
-      if (w[i].host == host && process_gone(w[i].pid))
-        names += (names.empty() ? "" : ", ") + ("rank " + std::to_string(i) + " (pid " + std::to_string(w[i].pid) + ")");
-    return names;
-  };
-
+RunOutcome Master::run() {
   while (true) {
-    bool got = false;
-    while (auto st = world_->iprobe(mpi::any_source, mpi::any_tag)) {
-      got = true;
-      const int src = st->source();
-      WorkerState& ws = w[src];
-      const double t = now_seconds();
-      ws.last_heard = t;
-      switch (st->tag()) {
-        case protocol::kHello: {
-          protocol::Hello h;
-          world_->recv(src, protocol::kHello, h);
-          ws.pid = h.pid;
-          ws.host = h.host;
-          ws.ready = true;
-          ws.idle_since = t;
-          break;
-        }
-        case protocol::kResult: {
-          ItemResult r;
-          world_->recv(src, protocol::kResult, r);
-          balance_.ranks[src].boxes += r.stats.boxes;
-          balance_.ranks[src].busy_seconds += r.seconds;
-          ++balance_.ranks[src].items;
-          job_.complete(ws.items.front(), r);
-          ws.items.pop_front();
-          ws.item_since = t;
-          if (ws.items.empty()) ws.idle_since = t;
-          ws.live_boxes = ws.pending = 0;
-          break;
-        }
-        case protocol::kDonation: {
-          protocol::Donation d;
-          world_->recv(src, protocol::kDonation, d);
-          ws.asked = false;
-          --asks_outstanding;
-          if (!d.given.empty() && !ws.items.empty()) {
-            balance_.ranks[src].boxes += d.partial.stats.boxes;
-            balance_.ranks[src].busy_seconds += d.partial.seconds;
-            ++balance_.donations;
-            balance_.donated_boxes += d.given.size();
-            ws.items.front() = job_.split(ws.items.front(), d.partial, std::move(d.given), std::move(d.kept));
-            ws.live_boxes = 0;
-          } else {
-            ws.refused_at = t;
-          }
-          break;
-        }
-        case protocol::kProgress: {
-          protocol::Progress p;
-          world_->recv(src, protocol::kProgress, p);
-          ws.live_boxes = p.boxes;
-          ws.pending = p.pending;
-          break;
-        }
-        default:
-          world_->recv(src, st->tag());
-      }
-    }
-
-    const double t = now_seconds();
-    // Hand out work: first to idle workers, then items ahead to busy ones, one round per
-    // depth, while the queue holds more than one item per worker (at the end, items stay
-    // here for whoever is idle first).
-    auto give = [&](int i) {
-      const WorkItem item = job_.pop();
-      world_->send(i, protocol::kItem,
-                   protocol::Item{item, job_.cell_params(item.cell), job_.cell_role(item.cell)});
-      if (w[i].items.empty()) {
-        balance_.ranks[i].idle_seconds += t - w[i].idle_since;
-        w[i].item_since = t;
-      }
-      w[i].items.push_back(item.id);
-    };
-    for (int i = 1; i < n && job_.has_queued(); ++i)
-      if (w[i].ready && w[i].items.empty()) give(i);
-    for (std::size_t depth = 2; depth <= kDepth; ++depth)
-      for (int i = 1; i < n && job_.queued_count() > static_cast<std::size_t>(n - 1); ++i)
-        if (w[i].ready && w[i].items.size() < depth) give(i);
-    // Queue dry and someone idle: ask busy workers to share (one ask per idle worker).
-    if (!job_.has_queued()) {
-      int idle = 0;
-      for (int i = 1; i < n; ++i) idle += w[i].ready && w[i].items.empty() ? 1 : 0;
-      while (asks_outstanding < idle) {
-        int best = -1;
-        for (int i = 1; i < n; ++i) {
-          const WorkerState& c = w[i];
-          if (c.items.empty() || c.asked || t - c.refused_at < 0.02) continue;
-          if (best < 0 || c.item_since < w[best].item_since) best = i;
-        }
-        if (best < 0) break;
-        world_->send(best, protocol::kDonateAsk);
-        w[best].asked = true;
-        w[best].item_since = t;  // rotate among busy workers
-        ++asks_outstanding;
-        ++balance_.requests;
-      }
-    }
-    if (job_.finished() && asks_outstanding == 0) break;
-
-    if (const int sig = stop_requested()) {
-      progress.finish();
-      std::string why = "interrupted by signal " + std::to_string(sig);
-      const std::string gone = gone_workers();
-      if (!gone.empty()) why += "; worker " + gone + " died";
-      const int code = interrupted(sig, why);
-      world_->abort(code);
-    }
-    for (int i = 1; i < n; ++i) {
-      if (w[i].items.empty() || t - w[i].last_heard < options_.worker_timeout) continue;
-      progress.finish();
-      const std::string state = process_gone(w[i].pid) ? "died" : "stopped responding";
-      const int code = interrupted(0, "worker rank " + std::to_string(i) + " (pid " + std::to_string(w[i].pid) +
-                                          " on " + w[i].host + ") " + state);
-      world_->abort(code);
-    }
-    maybe_write();
-    if (t - last_progress > 0.5) {
-      std::uint64_t live = 0;
-      for (int i = 1; i < n; ++i) live += w[i].items.empty() ? 0 : w[i].live_boxes;
-      progress.update(job_.progress(), live, elapsed());
-      last_progress = t;
-    }
+    const bool got = receive();
+    now_ = steady_seconds();
+    hand_out();
+    if (!job_.has_work()) ask_for_donations();
+    if (job_.finished() && asks_outstanding_ == 0) break;
+    std::erase_if(sends_, [](boost::mpi::request& r) { return r.test().has_value(); });
+    check_health();
+    file_.maybe_write();
+    report_progress();
     if (!got) std::this_thread::sleep_for(kNap);
   }
-  const double t = now_seconds();
-  for (int i = 1; i < n; ++i) {
-    if (w[i].items.empty()) balance_.ranks[i].idle_seconds += t - w[i].idle_since;
-    world_->send(i, protocol::kStop);
+  stop_workers();
+  progress_.finish();
+  return file_.complete();
+}
+
+// ---- receiving
+
+bool Master::receive() {
+  bool got = false;
+  while (auto st = world_.iprobe(mpi::any_source, mpi::any_tag)) {
+    got = true;
+    const int src = st->source();
+    workers_[src].last_heard = now_ = steady_seconds();
+    switch (st->tag()) {
+      case protocol::kHello: on_hello(src); break;
+      case protocol::kResults: on_results(src); break;
+      case protocol::kDonation: on_donation(src); break;
+      case protocol::kProgress: on_progress(src); break;
+      default: world_.recv(src, st->tag());
+    }
   }
-  progress.finish();
-  write("complete");
-  return 0;
+  return got;
+}
+
+void Master::on_hello(int src) {
+  protocol::Hello h;
+  world_.recv(src, protocol::kHello, h);
+  Worker& w = workers_[src];
+  w.pid = h.pid;
+  w.host = h.host;
+  w.ready = true;
+  w.idle_since = now_;
+  ++ready_;
+}
+
+void Master::on_results(int src) {
+  protocol::Results r;
+  world_.recv(src, protocol::kResults, r);
+  Worker& w = workers_[src];
+  RankBalance& b = file_.balance().ranks[src];
+  for (protocol::Outcome& o : r.outcomes) {
+    if (w.sent.empty() || w.sent.front().kind != o.kind)
+      throw std::logic_error("protocol: rank " + std::to_string(src) + " sent the outcome of a unit not handed out");
+    const Sent s = w.sent.front();
+    w.sent.pop_front();
+    if (o.kind == Unit::Kind::Item) {
+      ItemOutcome& io = o.item;
+      b.boxes += io.result.stats.boxes;
+      b.busy_seconds += io.result.seconds;
+      ++b.items;
+      item_seconds_ += io.result.seconds;
+      ++items_seen_;
+      if (io.rest.empty()) job_.complete(s.id, io.result);
+      else job_.give_back(s.id, io.result, std::move(io.rest));
+    } else {
+      if (o.cell.cell != s.cell) throw std::logic_error("protocol: the outcome of another cell");
+      b.boxes += o.cell.boxes;
+      b.busy_seconds += o.cell.seconds;
+      b.items += o.cell.items;
+      cell_seconds_ += o.cell.seconds;
+      ++cells_seen_;
+      job_.complete_cell(std::move(o.cell));
+    }
+  }
+  w.unit_since = now_;
+  w.live_boxes = 0;
+  if (w.sent.empty()) w.idle_since = now_;
+}
+
+void Master::on_donation(int src) {
+  protocol::Donation d;
+  world_.recv(src, protocol::kDonation, d);
+  Worker& w = workers_[src];
+  w.asked = false;
+  --asks_outstanding_;
+  // The worker sent its outcomes before this: the front is the unit it is running.
+  if (!d.given.empty() && !w.sent.empty() && w.sent.front().kind == Unit::Kind::Item) {
+    RankBalance& b = file_.balance().ranks[src];
+    b.boxes += d.partial.stats.boxes;
+    b.busy_seconds += d.partial.seconds;
+    ++file_.balance().donations;
+    file_.balance().donated_boxes += d.given.size();
+    w.sent.front().id = job_.split(w.sent.front().id, d.partial, std::move(d.given), std::move(d.kept));
+    w.live_boxes = 0;
+  } else {
+    w.refused_at = now_;
+  }
+}
+
+void Master::on_progress(int src) {
+  protocol::Progress p;
+  world_.recv(src, protocol::kProgress, p);
+  workers_[src].live_boxes = p.boxes;
+}
+
+// ---- handing out
+
+std::size_t Master::batch_size() {
+  const std::size_t available = job_.available();
+  if (available == 0) return 0;
+  const std::size_t workers = static_cast<std::size_t>(std::max(ready_, 1));
+  const std::size_t share = (available + 2 * workers - 1) / (2 * workers);
+  const bool items = job_.queued_items() > 0;
+  const std::uint64_t seen = items ? items_seen_ : cells_seen_;
+  const double mean = seen == 0 ? 0.0 : (items ? item_seconds_ : cell_seconds_) / static_cast<double>(seen);
+  // Nothing seen yet: one unit (its time is unknown). Units of no measurable time: the cap.
+  std::size_t by_time = seen == 0 ? 1 : mean <= 0.0 ? kMaxBatch : static_cast<std::size_t>(kBatchSeconds / mean);
+  return std::clamp<std::size_t>(std::min(share, by_time), 1, kMaxBatch);
+}
+
+void Master::send_batch(int i, std::size_t units) {
+  Worker& w = workers_[i];
+  protocol::Work work;
+  for (std::size_t k = 0; k < units && job_.has_work(); ++k) {
+    Unit u = job_.take();
+    w.sent.push_back(Sent{u.kind, u.item.id, u.cell});
+    work.units.push_back(protocol::UnitOrder{std::move(u), job_.cell_params(w.sent.back().cell),
+                                             job_.cell_role(w.sent.back().cell)});
+  }
+  if (work.units.empty()) return;
+  sends_.push_back(world_.isend(i, protocol::kWork, work));
+  if (w.sent.size() == work.units.size()) {  // it was idle
+    file_.balance().ranks[i].idle_seconds += now_ - w.idle_since;
+    w.unit_since = now_;
+  }
+  w.last_batch = work.units.size();
+}
+
+void Master::hand_out() {
+  const int n = world_.size();
+  // Idle workers first; then a second batch to each worker on its last one, so that it
+  // never waits a round trip, while more than one unit per worker waits (at the end,
+  // units stay here for whoever is idle first).
+  for (int i = 1; i < n && job_.has_work(); ++i)
+    if (workers_[i].ready && workers_[i].sent.empty()) send_batch(i, batch_size());
+  for (int i = 1; i < n && job_.available() > static_cast<std::size_t>(ready_); ++i) {
+    const Worker& w = workers_[i];
+    if (w.ready && !w.sent.empty() && w.sent.size() <= w.last_batch) send_batch(i, batch_size());
+  }
+}
+
+// Queue dry and someone idle: ask busy workers to share (one ask per idle worker), the
+// one whose unit has run longest first.
+void Master::ask_for_donations() {
+  int idle = 0;
+  for (const Worker& w : workers_) idle += w.ready && w.sent.empty() ? 1 : 0;
+  while (asks_outstanding_ < idle) {
+    int best = -1;
+    for (int i = 1; i < world_.size(); ++i) {
+      const Worker& c = workers_[i];
+      if (c.sent.empty() || c.asked || now_ - c.refused_at < kRefusalPause) continue;
+      if (best < 0 || c.unit_since < workers_[best].unit_since) best = i;
+    }
+    if (best < 0) break;
+    world_.send(best, protocol::kDonateAsk);
+    workers_[best].asked = true;
+    workers_[best].unit_since = now_;  // rotate among busy workers
+    ++asks_outstanding_;
+    ++file_.balance().requests;
+  }
+}
+
+// ---- health, progress, the end
+
+std::string Master::dead_workers() const {
+  std::string names;
+  char host[256] = {};
+  gethostname(host, sizeof host - 1);
+  for (int i = 1; i < world_.size(); ++i)
+    if (workers_[i].host == host && process_gone(workers_[i].pid))
+      names += (names.empty() ? "" : ", ") +
+               ("rank " + std::to_string(i) + " (pid " + std::to_string(workers_[i].pid) + ")");
+  return names;
+}
+
+void Master::abort_job(int signal, const std::string& why) {
+  progress_.finish();
+  const RunOutcome o = file_.interrupted(signal, why);
+  const int code = exit_status(o, file_.record());
+  world_.abort(code);
+  std::_Exit(code);  // MPI_Abort does not return
+}
+
+void Master::check_health() {
+  if (const int sig = stop_requested()) {
+    std::string why = "interrupted by signal " + std::to_string(sig);
+    const std::string gone = dead_workers();
+    if (!gone.empty()) why += "; worker " + gone + " died";
+    abort_job(sig, why);
+  }
+  for (int i = 1; i < world_.size(); ++i) {
+    const Worker& w = workers_[i];
+    if (w.sent.empty() || now_ - w.last_heard < options_.worker_timeout) continue;
+    const std::string state = process_gone(w.pid) ? "died" : "stopped responding";
+    abort_job(0, "worker rank " + std::to_string(i) + " (pid " + std::to_string(w.pid) + " on " + w.host + ") " +
+                     state);
+  }
+}
+
+void Master::report_progress() {
+  if (now_ - last_progress_ <= 0.5) return;
+  std::uint64_t live = 0;
+  for (const Worker& w : workers_) live += w.sent.empty() ? 0 : w.live_boxes;
+  progress_.update(job_.progress(), live, file_.elapsed());
+  last_progress_ = now_;
+}
+
+void Master::stop_workers() {
+  boost::mpi::wait_all(sends_.begin(), sends_.end());  // all received: every outcome is in
+  sends_.clear();
+  const double t = steady_seconds();
+  for (int i = 1; i < world_.size(); ++i) {
+    if (workers_[i].sent.empty()) file_.balance().ranks[i].idle_seconds += t - workers_[i].idle_since;
+    world_.send(i, protocol::kStop);
+  }
 }
 
 }  // namespace thom

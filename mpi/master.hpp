@@ -1,46 +1,91 @@
-// Rank 0: hands out work items to workers that ask, asks busy workers to give up half of
-// their boxes when the queue runs dry, collects results and keeps the result file (and
-// its checkpoint) up to date. With a single rank it runs the items itself.
+// Rank 0 of a run on several ranks: hands out batches of units to the workers, collects
+// their outcomes into the JobState, asks busy workers to share when the queue runs dry,
+// watches the workers' health and keeps the result file up to date. The protocol is
+// described in mpi/PROTOCOL.md; one rank runs the serial driver instead
+// (mpi/driver/serial_run.hpp).
 #pragma once
 
+#include <deque>
 #include <string>
+#include <vector>
 
 #include <boost/mpi/communicator.hpp>
+#include <boost/mpi/request.hpp>
 
 #include "mpi/driver/job_state.hpp"
+#include "mpi/driver/progress.hpp"
+#include "mpi/driver/run_file.hpp"
 
 namespace thom {
 
 struct MasterOptions {
-  std::string output;          // the HDF5 result file
-  bool quiet = false;          // no progress lines
-  double worker_timeout = 120; // seconds without a sign of life from a busy worker
+  bool quiet = false;           // no progress lines
+  double worker_timeout = 120;  // seconds without a sign of life from a busy worker
 };
 
 class Master {
  public:
-  /// `world` null: a serial run without MPI (thom_mpi started without mpirun).
-  Master(const boost::mpi::communicator* world, JobState& job, MasterOptions options);
-  /// Runs the job; the exit status (0: complete).
-  int run();
-  /// The record last written.
-  const RunRecord& record() const { return record_; }
+  Master(const boost::mpi::communicator& world, JobState& job, RunFile& file, MasterOptions options);
+  /// Runs the job to its end and stops the workers. An interrupted run (signal, a worker
+  /// dead or silent) writes its checkpoint and ends the whole job with MPI_Abort: workers
+  /// may be deep in a unit (PROTOCOL.md, "Termination"); it does not return then.
+  RunOutcome run();
+
+  /// Batches: the master aims at kBatchSeconds of work per Work message (estimated from
+  /// the mean unit time seen so far), at most kMaxBatch units, and at most a
+  /// 1/(2·workers) share of the units waiting (guided self-scheduling).
+  static constexpr double kBatchSeconds = 0.05;
+  static constexpr std::size_t kMaxBatch = 256;
 
  private:
-  int run_serial();
-  int run_distributed();
-  void write(const std::string& status);
-  void maybe_write();
-  double elapsed() const;
-  int interrupted(int signal, const std::string& why);
+  struct Sent {  // a unit handed out, no outcome yet
+    Unit::Kind kind = Unit::Kind::Item;
+    std::uint64_t id = 0;  // item id (replaced by the kept part's after a donation)
+    std::int32_t cell = 0;
+  };
+  struct Worker {
+    int pid = 0;
+    std::string host;
+    std::deque<Sent> sent;      // in the order sent; the front is running (or next to)
+    std::size_t last_batch = 0;  // units in the last Work message
+    bool ready = false;          // said Hello
+    bool asked = false;          // a DonateAsk is unanswered
+    double idle_since = 0.0, last_heard = 0.0, refused_at = -1e9, unit_since = 0.0;
+    std::uint64_t live_boxes = 0;  // boxes of its current unit (Progress)
+  };
 
-  const boost::mpi::communicator* world_;
-  int ranks() const { return world_ ? world_->size() : 1; }
+  // One round of the loop, phase by phase.
+  bool receive();  // drains the mailbox; false when it was empty
+  void on_hello(int w);
+  void on_results(int w);
+  void on_donation(int w);
+  void on_progress(int w);
+  void hand_out();
+  std::size_t batch_size();
+  void send_batch(int w, std::size_t units);
+  void ask_for_donations();
+  void check_health();
+  void report_progress();
+  void stop_workers();
+  [[noreturn]] void abort_job(int signal, const std::string& why);
+  std::string dead_workers() const;
+
+  const boost::mpi::communicator& world_;
   JobState& job_;
+  RunFile& file_;
   MasterOptions options_;
-  Balance balance_;
-  RunRecord record_;
-  double start_ = 0.0, last_write_ = 0.0;
+  ProgressReporter progress_;
+  std::vector<Worker> workers_;  // index = rank; 0 unused
+  // Work messages in flight. The master never blocks on a send: a batch larger than MPI's
+  // eager limit waits for its worker to receive it, and that worker may itself be sending
+  // its outcomes to the master.
+  std::vector<boost::mpi::request> sends_;
+  int ready_ = 0;                // workers that said Hello
+  int asks_outstanding_ = 0;
+  double now_ = 0.0, last_progress_ = -1e9;
+  // Mean seconds of the units of each kind seen so far (batch sizes).
+  double item_seconds_ = 0.0, cell_seconds_ = 0.0;
+  std::uint64_t items_seen_ = 0, cells_seen_ = 0;
 };
 
 }  // namespace thom

@@ -1,11 +1,16 @@
-// Messages between the master (rank 0) and the workers.
+// Messages between the master (rank 0) and the workers; mpi/PROTOCOL.md describes the
+// protocol (batches, prefetch, budget cuts, donations, checkpoints, termination, worker
+// death).
 //
-//   worker → master: Hello (at start: ready for work), Result (item done: also a request
-//                    for more), Donation (answer to DonateAsk), Progress (every few s).
-//   master → worker: Item, DonateAsk (give up half of your pending boxes), Stop.
+//   worker → master: Hello (at start: ready for work), Results (the outcomes of units
+//                    run, in the order the units were sent), Donation (answer to
+//                    DonateAsk), Progress (every few seconds of a long unit).
+//   master → worker: Work (a batch of units), DonateAsk (give up half of your pending
+//                    boxes), Stop.
 //
-// Every DonateAsk gets exactly one Donation back, possibly empty (the worker was idle
-// or had too little left), so the master knows when nothing is in flight.
+// Every DonateAsk gets exactly one Donation back, possibly empty, so the master knows
+// when nothing is in flight; a worker sends the outcomes it holds before a Donation, so
+// a Donation always concerns the oldest unit the master has no outcome for.
 #pragma once
 
 #include <string>
@@ -15,11 +20,12 @@
 #include <boost/serialization/vector.hpp>
 
 #include "io/run_record.hpp"
+#include "mpi/driver/work_units.hpp"
 #include "mpi/serialization.hpp"
 
 namespace thom::protocol {
 
-enum Tag : int { kHello = 1, kItem, kResult, kDonateAsk, kDonation, kProgress, kStop };
+enum Tag : int { kHello = 1, kWork, kResults, kDonateAsk, kDonation, kProgress, kStop };
 
 struct Hello {
   int pid = 0;
@@ -28,12 +34,40 @@ struct Hello {
   void serialize(Ar& ar, unsigned) { ar & pid & host; }
 };
 
-struct Item {
-  WorkItem item;
-  Parameters params;  // the item's parameter box (sweep cell)
+/// A unit of work with what a worker needs to build its cell's analysis.
+struct UnitOrder {
+  Unit unit;
+  Parameters params;                // the cell's parameter box
   CellRole role = CellRole::Sweep;  // a verification design is searched with its own settings
   template <class Ar>
-  void serialize(Ar& ar, unsigned) { ar & item & params & role; }
+  void serialize(Ar& ar, unsigned) { ar & unit & params & role; }
+};
+
+/// A batch: the worker runs the units in order.
+struct Work {
+  std::vector<UnitOrder> units;
+  template <class Ar>
+  void serialize(Ar& ar, unsigned) { ar & units; }
+};
+
+/// What came of one unit: an item's outcome (its rest non-empty when cut at the budget)
+/// or a whole cell's.
+struct Outcome {
+  Unit::Kind kind = Unit::Kind::Item;
+  ItemOutcome item;
+  CellOutcome cell;
+  template <class Ar>
+  void serialize(Ar& ar, unsigned) {
+    ar & kind;
+    if (kind == Unit::Kind::Item) ar & item;
+    else ar & cell;
+  }
+};
+
+struct Results {
+  std::vector<Outcome> outcomes;
+  template <class Ar>
+  void serialize(Ar& ar, unsigned) { ar & outcomes; }
 };
 
 struct Donation {
@@ -45,7 +79,7 @@ struct Donation {
 };
 
 struct Progress {
-  std::uint64_t boxes = 0;    // boxes processed in the current item so far
+  std::uint64_t boxes = 0;    // boxes processed in the current unit so far
   std::uint64_t pending = 0;  // boxes on its stack
   template <class Ar>
   void serialize(Ar& ar, unsigned) { ar & boxes & pending; }

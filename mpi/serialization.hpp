@@ -1,5 +1,9 @@
-// Boost.Serialization of the math layer's plain data, for MPI messages. Non-intrusive:
-// src/ knows nothing of it.
+// Boost.Serialization of the math layer's and the driver's plain data, for MPI messages.
+// Non-intrusive: src/ and mpi/driver/ know nothing of it.
+//
+// Every field travels. A struct that grows a field must grow here too, or the field would
+// silently not reach the master (a cell's report resolved on a worker loses it): the
+// static_asserts below stop the build when the size of a struct sent whole changes.
 #pragma once
 
 #include <boost/serialization/array.hpp>
@@ -7,8 +11,18 @@
 #include <boost/serialization/utility.hpp>
 #include <boost/serialization/vector.hpp>
 
-#include "search/work.hpp"
 #include "model/parameters.hpp"
+#include "mpi/driver/work_units.hpp"
+#include "search/work.hpp"
+
+namespace thom::serialization_check {
+// x86-64 / LP64 sizes of the structs serialized field by field below.
+static_assert(sizeof(void*) != 8 || sizeof(ItemResult) == 216, "ItemResult changed: update mpi/serialization.hpp");
+static_assert(sizeof(void*) != 8 || sizeof(CaseReport) == 248, "CaseReport changed: update mpi/serialization.hpp");
+static_assert(sizeof(void*) != 8 || sizeof(NodeRecord) == 176, "NodeRecord changed: update mpi/serialization.hpp");
+static_assert(sizeof(void*) != 8 || sizeof(InternalMotion) == 56, "InternalMotion changed: update mpi/serialization.hpp");
+static_assert(sizeof(void*) != 8 || sizeof(CellOutcome) == 656, "CellOutcome changed: update mpi/serialization.hpp");
+}  // namespace thom::serialization_check
 
 namespace boost::serialization {
 
@@ -68,6 +82,58 @@ void serialize(Ar& ar, thom::ItemResult& r, unsigned) {
   ar & r.id & r.cell & r.kind & r.cusps & r.cusp_undecided & r.ball_roots & r.pair_roots &
       r.node_undecided & r.pair_undecided &
       r.stats & r.seconds;
+}
+
+template <class Ar>
+void serialize(Ar& ar, thom::NodeRecord& n, unsigned) {
+  ar & n.first & n.second & n.workspace & n.ball & n.proved_by_pair;
+}
+
+template <class Ar>
+void serialize(Ar& ar, thom::CaseReport& r, unsigned) {
+  ar & r.cusps & r.nodes & r.cusp_undecided & r.node_undecided & r.pair_undecided & r.cusp_stats & r.node_stats &
+      r.cusp_seconds & r.node_seconds & r.ball_roots_at_cusps & r.cusps_without_ball_root & r.cusps_searched &
+      r.nodes_searched & r.cusps_at_centre;
+}
+
+template <class Ar>
+void serialize(Ar& ar, thom::InternalMotion& m, unsigned) {
+  ar & m.lines & m.bands & m.set_aside;
+}
+
+template <class Ar>
+void serialize(Ar& ar, thom::CellResolution& r, unsigned) {
+  ar & r.report & r.internal_motion & r.singular_set;
+}
+
+template <class Ar>
+void serialize(Ar& ar, thom::Unit& u, unsigned) {
+  ar & u.kind & u.cell & u.item;
+}
+
+template <class Ar>
+void serialize(Ar& ar, thom::ItemOutcome& o, unsigned) {
+  ar & o.result & o.rest;
+}
+
+template <class Ar>
+void save(Ar& ar, const thom::CellOutcome& o, unsigned) {
+  const bool cut = o.cut.has_value();
+  ar << o.cell << o.done << o.resolution << o.finished << cut;
+  if (cut) ar << *o.cut;
+  ar << o.unstarted << o.items << o.boxes << o.seconds;
+}
+template <class Ar>
+void load(Ar& ar, thom::CellOutcome& o, unsigned) {
+  bool cut = false;
+  ar >> o.cell >> o.done >> o.resolution >> o.finished >> cut;
+  o.cut.reset();
+  if (cut) ar >> o.cut.emplace();
+  ar >> o.unstarted >> o.items >> o.boxes >> o.seconds;
+}
+template <class Ar>
+void serialize(Ar& ar, thom::CellOutcome& o, unsigned v) {
+  split_free(ar, o, v);
 }
 
 }  // namespace boost::serialization

@@ -1,4 +1,6 @@
-// A worker rank: asks for items, searches them, answers donation requests.
+// A worker rank: says Hello, runs the batches of units the master sends (under the
+// job's budget, as the serial driver does: mpi/driver/work_units.hpp), sends their
+// outcomes back, answers donation requests, stops when told. mpi/PROTOCOL.md.
 #pragma once
 
 #include <boost/mpi/communicator.hpp>
@@ -7,6 +9,13 @@
 
 namespace thom {
 
-int run_worker(const boost::mpi::communicator& world, const JobConfig& config);
+/// For tests/bench only (never set by thom_mpi): a worker that does not search but
+/// sleeps `seconds` per unit and returns an empty outcome, to measure the master.
+struct SyntheticUnits {
+  bool enabled = false;
+  double item_seconds = 0.0, cell_seconds = 0.0;
+};
+
+int run_worker(const boost::mpi::communicator& world, const JobConfig& config, SyntheticUnits synthetic = {});
 
 }  // namespace thom

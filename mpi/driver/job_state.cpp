@@ -13,7 +13,8 @@
 
 namespace thom {
 
-JobState::JobState(const JobConfig& config, std::pair<int, int> slice) : config_(config) {
+JobState::JobState(const JobConfig& config, std::pair<int, int> slice)
+    : config_(config), whole_cells_(config.sweep.active()) {
   if (config_.sweep.active()) {
     const std::vector<Parameters> grid = sweep_grid(config_.manipulator, config_.sweep);
     const std::size_t n = grid.size(), k = slice.first, parts = slice.second;
@@ -25,7 +26,8 @@ JobState::JobState(const JobConfig& config, std::pair<int, int> slice) : config_
   fill_queue();
 }
 
-JobState::JobState(const JobConfig& config, RunRecord resumed) : config_(config) {
+JobState::JobState(const JobConfig& config, RunRecord resumed)
+    : config_(config), whole_cells_(config.sweep.active()) {
   previous_wall_ = resumed.wall_seconds;
   next_id_ = resumed.next_item_id;
   verified_ = std::move(resumed.verified);
@@ -41,12 +43,16 @@ JobState::JobState(const JobConfig& config, RunRecord resumed) : config_(config)
     cells_[w.cell].queued = true;
     queue_.push_back(std::move(w));
   }
-  // An open cell without outstanding items was never queued (a cell is finished as soon
-  // as its last item is in): fill_queue makes its items.
+  // An open cell without outstanding items was not begun, or was out whole (its work is
+  // lost with the run that held it): in a sweep it goes out whole again, in a single
+  // case fill_queue makes its items.
+  if (whole_cells_)
+    for (const Cell& c : cells_) cells_waiting_ += !c.queued && !c.state.complete ? 1 : 0;
   fill_queue();
 }
 
 void JobState::fill_queue() {
+  if (whole_cells_) return;
   while (queue_.size() < kLowWater && next_unqueued_ < cells_.size()) {
     const int c = static_cast<int>(next_unqueued_++);
     if (!cells_[c].queued && !cells_[c].state.complete) queue_items(c);
@@ -59,6 +65,7 @@ void JobState::add_cell(const Parameters& p, std::int32_t parent, std::int32_t d
   c.state.parent = parent;
   c.state.depth = depth;
   cells_.push_back(std::move(c));
+  if (whole_cells_) ++cells_waiting_;
 }
 
 CaseAnalysis& JobState::analysis(int cell) {
@@ -78,18 +85,32 @@ void JobState::queue_items(int cell) {
   if (cells_[cell].open_items == 0) finish_cell(cell);
 }
 
-WorkItem JobState::pop() {
-  WorkItem w = std::move(queue_.front());
-  queue_.pop_front();
-  running_[w.id] = w;
-  return w;
+void JobState::queue_first(std::vector<WorkItem> items) {
+  for (auto it = items.rbegin(); it != items.rend(); ++it) {
+    ++cells_[it->cell].open_items;
+    queue_.push_front(std::move(*it));
+  }
 }
 
-void JobState::requeue(std::uint64_t id) {
-  auto it = running_.find(id);
-  if (it == running_.end()) return;
-  queue_.push_front(std::move(it->second));
-  running_.erase(it);
+Unit JobState::take() {
+  fill_queue();
+  Unit u;
+  if (!queue_.empty()) {
+    u.kind = Unit::Kind::Item;
+    u.item = std::move(queue_.front());
+    queue_.pop_front();
+    u.cell = u.item.cell;
+    running_.emplace(u.item.id, u.item);
+    return u;
+  }
+  if (cells_waiting_ == 0) throw std::logic_error("JobState::take: no work");
+  while (cells_[next_whole_].queued || cells_[next_whole_].state.complete || cells_[next_whole_].out) ++next_whole_;
+  u.kind = Unit::Kind::Cell;
+  u.cell = static_cast<std::int32_t>(next_whole_);
+  cells_[next_whole_].out = true;
+  --cells_waiting_;
+  ++cells_out_;
+  return u;
 }
 
 void JobState::complete(std::uint64_t id, const ItemResult& r) {
@@ -100,6 +121,21 @@ void JobState::complete(std::uint64_t id, const ItemResult& r) {
   cells_[cell].state.collected.add(r);
   ++items_done_;
   close_item(cell);
+}
+
+void JobState::give_back(std::uint64_t id, const ItemResult& partial, std::vector<FlatBox> rest) {
+  auto it = running_.find(id);
+  if (it == running_.end()) throw std::logic_error("budget cut of an item that is not running");
+  const WorkItem original = std::move(it->second);
+  running_.erase(it);
+  cells_[original.cell].state.collected.add(partial);
+  ++items_done_;
+  ++cuts_;
+  std::vector<WorkItem> pieces;
+  for (std::vector<FlatBox>& p : cut_into_pieces(std::move(rest)))
+    pieces.push_back(WorkItem{next_id_++, original.cell, original.kind, std::move(p)});
+  queue_first(std::move(pieces));
+  close_item(original.cell);
 }
 
 std::uint64_t JobState::split(std::uint64_t id, const ItemResult& partial, std::vector<FlatBox> given,
@@ -127,22 +163,56 @@ std::uint64_t JobState::split(std::uint64_t id, const ItemResult& partial, std::
   return kept_id;
 }
 
+void JobState::complete_cell(CellOutcome o) {
+  if (o.cell < 0 || static_cast<std::size_t>(o.cell) >= cells_.size() || !cells_[o.cell].out)
+    throw std::logic_error("outcome for a cell that is not out");
+  Cell& c = cells_[o.cell];
+  c.out = false;
+  --cells_out_;
+  items_done_ += o.items;  // items begun: finished, or cut with their rest queued
+  if (o.done) {
+    conclude_cell(o.cell, std::move(o.resolution));
+    return;
+  }
+  // Cut at its budget: split here from now on, with what it found so far.
+  ++cuts_;
+  c.queued = true;
+  for (const ItemResult& r : o.finished) c.state.collected.add(r);
+  std::vector<WorkItem> items;
+  if (o.cut) {
+    c.state.collected.add(o.cut->result);
+    for (std::vector<FlatBox>& p : cut_into_pieces(std::move(o.cut->rest)))
+      items.push_back(WorkItem{0, o.cell, o.cut->result.kind, std::move(p)});
+  }
+  for (WorkItem& w : o.unstarted) items.push_back(std::move(w));
+  for (WorkItem& w : items) {
+    w.id = next_id_++;
+    w.cell = o.cell;
+  }
+  queue_first(std::move(items));
+  if (c.open_items == 0) finish_cell(o.cell);
+}
+
 void JobState::close_item(int cell) {
   if (--cells_[cell].open_items == 0) finish_cell(cell);
 }
 
 void JobState::finish_cell(int cell) {
-  if (cells_[cell].state.role == CellRole::Verification) return finish_verification(cell);
-  CaseAnalysis& a = analysis(cell);
+  CellResolution r = resolve_cell(std::move(cells_[cell].state.collected), analysis(cell),
+                                  singular_set_precision(config_, cells_[cell].state.role));
+  conclude_cell(cell, std::move(r));
+}
+
+void JobState::conclude_cell(int cell, CellResolution resolution) {
   CellState& s = cells_[cell].state;
-  s.report = s.collected.resolve(a);
-  s.internal_motion = a.internal_motion();
-  if (config_.singular_set_precision > 0.0)
-    s.singular_set = singular_set_boxes(a.readings(), config_.singular_set_precision);
+  s.report = std::move(resolution.report);
   s.complete = true;
   s.seconds = s.report.cusp_seconds + s.report.node_seconds;
   s.collected = CaseCollector();  // the report holds what is kept
   cells_[cell].analysis.reset();
+  if (s.role == CellRole::Verification) return conclude_verification(cell);
+  s.internal_motion = std::move(resolution.internal_motion);
+  s.singular_set = std::move(resolution.singular_set);
   if (fully_proved(s.report)) {
     s.status = CellStatus::Proved;
     if (config_.sweep.active()) add_verification_cells(cell);
@@ -152,7 +222,7 @@ void JobState::finish_cell(int cell) {
     const std::int32_t depth = s.depth + 1;
     for (const Parameters& child : refine_cell(parent, config_.sweep)) {
       add_cell(child, cell, depth);
-      queue_items(static_cast<int>(cells_.size()) - 1);
+      if (!whole_cells_) queue_items(static_cast<int>(cells_.size()) - 1);
     }
   } else {
     s.status = CellStatus::Boundary;
@@ -171,13 +241,8 @@ void JobState::add_verification_cells(int cell) {
   }
 }
 
-void JobState::finish_verification(int cell) {
+void JobState::conclude_verification(int cell) {
   CellState& s = cells_[cell].state;
-  s.report = s.collected.resolve(analysis(cell));
-  s.complete = true;
-  s.seconds = s.report.cusp_seconds + s.report.node_seconds;
-  s.collected = CaseCollector();
-  cells_[cell].analysis.reset();
   const bool proved = fully_proved(s.report);
   s.status = proved ? CellStatus::Proved : CellStatus::Boundary;
   VerifyRecord v;
@@ -197,7 +262,9 @@ JobState::Progress JobState::progress() const {
   p.items_done = items_done_;
   p.items_queued = queue_.size();
   p.items_running = running_.size();
+  p.cuts = cuts_;
   p.cells = cells_.size();
+  p.cells_out = cells_out_;
   for (const Cell& c : cells_) {
     const CellState& s = c.state;
     if (s.complete) {

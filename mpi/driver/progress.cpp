@@ -15,10 +15,13 @@ void ProgressReporter::update(const JobState::Progress& p, std::uint64_t live_bo
   const double every = tty_ ? 0.5 : 30.0;
   if (elapsed - last_ < every) return;
   last_ = elapsed;
-  char cells[64] = "";
-  if (p.cells > 1) std::snprintf(cells, sizeof cells, ", cells %llu/%llu", (unsigned long long)p.cells_done, (unsigned long long)p.cells);
-  std::fprintf(stderr, "%sthom: items %llu done, %llu running, %llu pending; boxes %llu; roots %llu cusps %llu nodes%s; %.1f s%s",
-               tty_ ? "\r\033[K" : "", (unsigned long long)p.items_done,
+  char cells[96] = "", cuts[48] = "";
+  if (p.cells > 1)
+    std::snprintf(cells, sizeof cells, ", cells %llu/%llu (%llu out whole)", (unsigned long long)p.cells_done,
+                  (unsigned long long)p.cells, (unsigned long long)p.cells_out);
+  if (p.cuts > 0) std::snprintf(cuts, sizeof cuts, " (%llu cut at the budget)", (unsigned long long)p.cuts);
+  std::fprintf(stderr, "%sthom: items %llu done%s, %llu running, %llu pending; boxes %llu; roots %llu cusps %llu nodes%s; %.1f s%s",
+               tty_ ? "\r\033[K" : "", (unsigned long long)p.items_done, cuts,
                (unsigned long long)p.items_running, (unsigned long long)p.items_queued,
                (unsigned long long)(p.boxes + live_boxes), (unsigned long long)p.cusps,
                (unsigned long long)p.nodes, cells, elapsed, tty_ ? "" : "\n");

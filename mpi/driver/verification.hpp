@@ -24,6 +24,11 @@ std::vector<Parameters> verification_designs(const Parameters& cell, const Sweep
 /// the job's band width kept.
 SearchSettings cell_settings(const JobConfig& config, CellRole role);
 inline constexpr double kVerifyCuspPrecision = 1e-4;
+/// The precision of the singular-set covering written for a cell of `role` (0: none;
+/// verification designs have none).
+inline double singular_set_precision(const JobConfig& config, CellRole role) {
+  return role == CellRole::Sweep ? config.singular_set_precision : 0.0;
+}
 
 /// Counts of a resolved report; -1 for a search that did not run.
 struct SearchCounts {

@@ -69,12 +69,25 @@ def wait(proc, timeout, what):
 
 
 def state(path):
-    """(status, outstanding items) of the result file, or None while it is not there."""
+    """(status, outstanding work) of the result file, or None while it is not there. The
+    outstanding work counts the checkpoint's items and the open cells: a sweep hands its
+    cells out whole, and a cell out whole has no item in the checkpoint (mpi/PROTOCOL.md)."""
     try:
         with h5py.File(path, "r") as f:
-            return f.attrs["status"], len(f["checkpoint/items"])
+            return f.attrs["status"], len(f["checkpoint/items"]) + int((f["cells/complete"][()] == 0).sum())
     except (OSError, KeyError):
         return None
+
+
+def wait_for_file(proc, path, ready, timeout, what):
+    """Polls the result file until ready(h5py.File) holds (while it is being rewritten)."""
+    def check(*_):
+        try:
+            with h5py.File(path, "r") as f:
+                return ready(f)
+        except (OSError, KeyError):
+            return False
+    return wait_for(proc, path, check, timeout, what)
 
 
 def wait_for(proc, path, ready, timeout, what):

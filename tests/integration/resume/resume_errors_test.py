@@ -30,11 +30,12 @@ def digest(path):
 def bad_files(thom, mpiexec, config, workdir):
     """name -> path of each file to resume from."""
     good = os.path.join(workdir, "good.h5")
-    # A real checkpoint to damage: the job killed about halfway (some cells complete).
+    # A real checkpoint to damage: the job killed with some cells complete and at least
+    # two items outstanding (of cells cut at their budget).
     config = jobs.job_config(config, workdir, "job")
     proc = jobs.start(mpiexec, 2, [thom, config, "-o", good, "--quiet"], good + ".log")
-    _, first = jobs.wait_for(proc, good, lambda status, n: n > 0, TIMEOUT, "run for a checkpoint")
-    jobs.wait_for(proc, good, lambda status, n: n <= first // 2, TIMEOUT, "run for a checkpoint")
+    jobs.wait_for_file(proc, good, lambda f: len(f["checkpoint/items"]) >= 2 and f["cells/complete"][()].any(),
+                       TIMEOUT, "run for a checkpoint")
     jobs.kill_job(proc)
     data = open(good, "rb").read()
     files = {}

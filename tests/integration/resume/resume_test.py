@@ -3,7 +3,8 @@
 several moments, then continued with `thom_mpi --resume`, ends with exactly the result of
 an uninterrupted run (compare_results.py: same roots, cells, box and Newton counts, so
 nothing was lost or done twice). Jobs: case e (cusps and nodes) and a small sweep with
-refinement and verification designs. The moments are read from the result file (outstanding items), not guessed
+refinement and verification designs. The moments are read from the result file (outstanding items and
+open cells), not guessed
 from the clock; flush and checkpoint every 50 ms so that there are many states to hit.
 
 usage: resume_test.py THOM_MPI MPIEXEC CASE_E_CFG SWEEP_CFG WORKDIR
@@ -25,6 +26,14 @@ RUN_TIMEOUT = 120
 # (one kill per run; 1.0: as soon as the first file is written), ranks of the last run,
 # which completes).
 SCENARIOS = [("start", [1.0], 2), ("early", [0.7], 2), ("late", [0.25], 2), ("twice", [0.6, 0.5], 3)]
+# Sweeps also: killed while verification designs are open and some are done.
+DESIGNS = "designs"
+SWEEP_SCENARIOS = SCENARIOS + [("designs", [DESIGNS], 2)]
+
+
+def designs_open_and_done(f):
+    open_designs = int(((f["cells/role"][()] == 1) & (f["cells/complete"][()] == 0)).sum())
+    return f.attrs["status"] == "running" and open_designs > 0 and len(f["verify/cell"]) > 0
 
 
 def run_to_end(thom, mpiexec, args, log, what, ranks=RANKS):
@@ -45,12 +54,15 @@ def run_and_kill(thom, mpiexec, args, out, fraction, log, what):
         most[0] = max(most[0], n)
         return status == "running" and n <= fraction * most[0]
 
-    jobs.wait_for(proc, out, ready, RUN_TIMEOUT, what)
+    if fraction == DESIGNS:
+        jobs.wait_for_file(proc, out, designs_open_and_done, RUN_TIMEOUT, what)
+    else:
+        jobs.wait_for(proc, out, ready, RUN_TIMEOUT, what)
     jobs.kill_job(proc)
     status, n = jobs.state(out)
     with h5py.File(out, "r") as f:
         open_designs, designs = int(np.sum(f["cells/role"][()] == 1)), len(f["verify/cell"])
-    print(f"  {what}: killed with {n} items outstanding (first file {first}, most {most[0]}; file status {status}; "
+    print(f"  {what}: killed with {n} items and open cells outstanding (first file {first}, most {most[0]}; file status {status}; "
           f"verification designs {open_designs} open, {designs} done)")
     if status != "running":
         raise jobs.TestFailure(f"{what}: file status {status!r} after SIGKILL, expected 'running'")
@@ -82,7 +94,8 @@ def main():
             # The sweep verifies its proved cells ([sweep] verify = 2): designs, no disagreement.
             problems += [f"{reference}: {p}" for p in
                          compare_results.verification_problems(reference, 1 if job == "sweep" else 0)]
-            resumed = [scenario(thom, mpiexec, cfg, workdir, job, *s) for s in SCENARIOS]
+            resumed = [scenario(thom, mpiexec, cfg, workdir, job, *s)
+                       for s in (SWEEP_SCENARIOS if job == "sweep" else SCENARIOS)]
         except jobs.TestFailure as e:
             problems.append(str(e))
             continue
