@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <sstream>
 
+#include "drive.hpp"
 #include "io/result_file.hpp"
 #include "mpi/driver/job_state.hpp"
 #include "mpi/driver/summary.hpp"
@@ -134,28 +135,11 @@ TEST(VerificationDesigns, SettingsOfAVerificationCell) {
 
 // ---- JobState
 
-// Runs items until the job is finished or `stop_after_items` are done (returned); with
-// `reverse`, all items queued are taken first and completed last first, so that cells
-// finish in another order.
-std::size_t run_job(JobState& job, bool reverse = false, std::size_t stop_after_items = SIZE_MAX) {
-  std::size_t done = 0;
-  while (!job.finished() && done < stop_after_items) {
-    std::vector<WorkItem> batch;
-    while (job.has_queued() && (batch.empty() || reverse)) batch.push_back(job.pop());
-    if (reverse) std::reverse(batch.begin(), batch.end());
-    for (const WorkItem& w : batch) {
-      job.complete(w.id, job.analysis(w.cell).run(w));
-      ++done;
-    }
-  }
-  return done;
+std::size_t run_job(JobState& job, bool reverse = false, std::size_t stop_after = SIZE_MAX) {
+  return drive::run(job, {.reverse = reverse, .stop_after = stop_after});
 }
 
-RunRecord finished(const JobConfig& c, bool reverse = false) {
-  JobState job(c);
-  run_job(job, reverse);
-  return job.snapshot("complete", 1.0, 1, Balance());
-}
+RunRecord finished(const JobConfig& c, bool reverse = false) { return drive::finished(c, {.reverse = reverse}); }
 
 void expect_same_verification(const RunRecord& a, const RunRecord& b) {
   ASSERT_EQ(a.verified.size(), b.verified.size());
