@@ -296,6 +296,19 @@ TEST(JobConfigError, BadVerify) {
   expect_error(kManipulator + "[search]\nverify = 2\n", 7, "verify", "it belongs in [sweep]");
 }
 
+TEST(JobConfig, ItemBudget) {
+  EXPECT_EQ(parse(kManipulator).item_budget, 20000u);
+  EXPECT_EQ(parse(kManipulator + "[search]\nitem_budget = 500\n").item_budget, 500u);
+  EXPECT_EQ(parse(kManipulator + "[search]\nitem_budget = 0\n").item_budget, 0u);  // no budget
+}
+
+TEST(JobConfigError, BadItemBudget) {
+  expect_error(kManipulator + "[search]\nitem_budget = -1\n", 7, "item_budget", "at least 0");
+  for (const std::string n : {"2.5", "x", "1e3"})
+    expect_error(kManipulator + "[search]\nitem_budget = " + n + "\n", 7, "item_budget", "expected a whole number");
+  expect_error(kManipulator + "[sweep]\nitem_budget = 2\n", 7, "item_budget", "it belongs in [search]");
+}
+
 TEST(JobConfigError, LineWithoutEquals) {
   expect_error("[manipulator]\nd2 1\n", 2, "d2 1", "expected 'key = value'");
 }
