@@ -18,6 +18,14 @@ add_test(NAME sweep_ranks
           ${MPIEXEC_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/sweep_ranks.cfg ${CMAKE_CURRENT_BINARY_DIR}/sweep_ranks)
 set_tests_properties(sweep_ranks PROPERTIES TIMEOUT 900 LABELS integration)
 
+# ---- [search] item_budget: units cut at a small budget give the result of a run without
+# budget, serially and with 1 and 3 workers (a robot where one item dominates, a sweep)
+add_test(NAME item_budget
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/budget_test.py $<TARGET_FILE:thom_mpi>
+          ${MPIEXEC_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/budget_case.cfg ${CMAKE_CURRENT_SOURCE_DIR}/sweep_ranks.cfg
+          ${CMAKE_CURRENT_BINARY_DIR}/item_budget)
+set_tests_properties(item_budget PROPERTIES TIMEOUT 300 LABELS integration)
+
 # ---- [sweep] verify: point designs in every proved cell, /verify checked against /sweep;
 # a crafted disagreement gives exit status 3 and its loud line (--resume, --merge)
 add_test(NAME sweep_verify

@@ -52,8 +52,8 @@ def sorted_rows(datasets, columns):
     return rows[np.lexsort(rows.T[::-1])]
 
 
-def result_attributes(f):
-    return {k: text(v) for k, v in f.attrs.items() if k not in IGNORED_ATTRIBUTES}
+def result_attributes(f, ignore=()):
+    return {k: text(v) for k, v in f.attrs.items() if k not in IGNORED_ATTRIBUTES and k not in ignore}
 
 
 def verification_problems(path, min_designs=0):
@@ -72,14 +72,16 @@ def verification_problems(path, min_designs=0):
         return problems
 
 
-def differences(ref_path, cand_path):
+def differences(ref_path, cand_path, ignore=()):
+    """Problems of the candidate against the reference; attributes in `ignore` are not
+    compared (the config text of runs of one job with different item budgets)."""
     problems = verification_problems(cand_path)
     with h5py.File(ref_path, "r") as ref, h5py.File(cand_path, "r") as cand:
         if text(cand.attrs.get("status")) != "complete":
             problems.append(f"status {cand.attrs.get('status')!r}, not 'complete'")
         if len(cand["checkpoint/items"]) != 0:
             problems.append(f"{len(cand['checkpoint/items'])} items left in /checkpoint")
-        a, b = result_attributes(ref), result_attributes(cand)
+        a, b = result_attributes(ref, ignore), result_attributes(cand, ignore)
         for k in sorted(a.keys() | b.keys()):
             if not np.array_equal(a.get(k), b.get(k)):
                 problems.append(f"attribute {k}: {a.get(k)!r} vs {b.get(k)!r}")
@@ -101,7 +103,7 @@ def differences(ref_path, cand_path):
     return [f"{cand_path}: {p}" for p in problems]
 
 
-def main_with(paths):
+def main_with(paths, ignore=()):
     """Compares paths[1:] with paths[0]; prints the outcome; 0 when all agree."""
     ref = paths[0]
     with h5py.File(ref, "r") as f:
@@ -111,7 +113,7 @@ def main_with(paths):
         summary = {n: len(f[n]) for n in ("cusps/cell", "nodes/cell", "verify/cell")}
     problems = [f"{ref}: {p}" for p in verification_problems(ref)]
     for cand in paths[1:]:
-        problems += differences(ref, cand)
+        problems += differences(ref, cand, ignore)
     for p in problems:
         print("FAIL:", p)
     if not problems:
