@@ -1,6 +1,7 @@
 #include "mpi/master.hpp"
 
 #include <signal.h>
+#include <time.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -26,6 +27,14 @@ namespace mpi = boost::mpi;
 constexpr std::chrono::microseconds kNap{1000};
 // A worker that refused to donate is not asked again for this long.
 constexpr double kRefusalPause = 0.02;
+// Checks that look at every worker or send (health, completed sends) run this often.
+constexpr double kSweepEvery = 0.01;
+
+double thread_cpu_seconds() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
 
 // A process of this host that no longer runs (gone, or a zombie waiting to be reaped).
 bool process_gone(int pid) {
@@ -47,15 +56,27 @@ Master::Master(const mpi::communicator& world, JobState& job, RunFile& file, Mas
 
 RunOutcome Master::run() {
   while (true) {
+    const double cpu = thread_cpu_seconds();
     const bool got = receive();
     now_ = steady_seconds();
     hand_out();
     if (!job_.has_work()) ask_for_donations();
-    if (job_.finished() && asks_outstanding_ == 0) break;
-    std::erase_if(sends_, [](boost::mpi::request& r) { return r.test().has_value(); });
-    check_health();
-    file_.maybe_write();
-    report_progress();
+    const bool over = job_.finished() && asks_outstanding_ == 0;
+    if (!over) {
+      // Once in a while: these look at every worker or every send (O(workers)).
+      if (now_ - last_sweep_ >= kSweepEvery) {
+        std::erase_if(sends_, [](boost::mpi::request& r) { return r.test().has_value(); });
+        check_health();
+        last_sweep_ = now_;
+      } else if (stop_requested()) {
+        check_health();  // names dead workers and ends the job
+      }
+      file_.maybe_write();
+      report_progress();
+    }
+    (got ? load_.busy_cpu : load_.idle_cpu) += thread_cpu_seconds() - cpu;
+    ++(got ? load_.busy_rounds : load_.idle_rounds);
+    if (over) break;
     if (!got) std::this_thread::sleep_for(kNap);
   }
   stop_workers();
@@ -91,6 +112,7 @@ void Master::on_hello(int src) {
   w.ready = true;
   w.idle_since = now_;
   ++ready_;
+  idle_.insert(src);
 }
 
 void Master::on_results(int src) {
@@ -107,9 +129,9 @@ void Master::on_results(int src) {
       ItemOutcome& io = o.item;
       b.boxes += io.result.stats.boxes;
       b.busy_seconds += io.result.seconds;
-      ++b.items;
+      b.items += s.items;
       item_seconds_ += io.result.seconds;
-      ++items_seen_;
+      items_seen_ += s.items;
       if (io.rest.empty()) job_.complete(s.id, io.result);
       else job_.give_back(s.id, io.result, std::move(io.rest));
     } else {
@@ -124,7 +146,12 @@ void Master::on_results(int src) {
   }
   w.unit_since = now_;
   w.live_boxes = 0;
-  if (w.sent.empty()) w.idle_since = now_;
+  if (w.sent.empty()) {
+    w.idle_since = now_;
+    idle_.insert(src);
+  } else {
+    served_.push_back(src);  // may be on its last batch
+  }
 }
 
 void Master::on_donation(int src) {
@@ -171,15 +198,17 @@ std::size_t Master::batch_size() {
 void Master::send_batch(int i, std::size_t units) {
   Worker& w = workers_[i];
   protocol::Work work;
-  for (std::size_t k = 0; k < units && job_.has_work(); ++k) {
-    Unit u = job_.take();
-    w.sent.push_back(Sent{u.kind, u.item.id, u.cell});
+  for (std::size_t k = 0; k < units && job_.has_work();) {
+    Unit u = job_.take(units - k);
+    k += u.kind == Unit::Kind::Item ? u.items : 1;
+    w.sent.push_back(Sent{u.kind, u.item.id, u.cell, u.items});
     work.units.push_back(protocol::UnitOrder{std::move(u), job_.cell_params(w.sent.back().cell),
                                              job_.cell_role(w.sent.back().cell)});
   }
   if (work.units.empty()) return;
   sends_.push_back(world_.isend(i, protocol::kWork, work));
   if (w.sent.size() == work.units.size()) {  // it was idle
+    idle_.erase(i);
     file_.balance().ranks[i].idle_seconds += now_ - w.idle_since;
     w.unit_since = now_;
   }
@@ -187,23 +216,27 @@ void Master::send_batch(int i, std::size_t units) {
 }
 
 void Master::hand_out() {
-  const int n = world_.size();
-  // Idle workers first; then a second batch to each worker on its last one, so that it
-  // never waits a round trip, while more than one unit per worker waits (at the end,
-  // units stay here for whoever is idle first).
-  for (int i = 1; i < n && job_.has_work(); ++i)
-    if (workers_[i].ready && workers_[i].sent.empty()) send_batch(i, batch_size());
-  for (int i = 1; i < n && job_.available() > static_cast<std::size_t>(ready_); ++i) {
-    const Worker& w = workers_[i];
-    if (w.ready && !w.sent.empty() && w.sent.size() <= w.last_batch) send_batch(i, batch_size());
+  // Idle workers first (lowest rank first); then a second batch to each worker that sent
+  // outcomes this round and is on its last batch, so that it never waits a round trip,
+  // while more than one unit per worker waits (at the end, units stay here for whoever
+  // is idle first). Only those workers are looked at: a round costs O(its messages).
+  while (!idle_.empty() && job_.has_work()) {
+    const int i = *idle_.begin();
+    send_batch(i, batch_size());
+    served_.push_back(i);
   }
+  for (const int i : served_) {
+    if (job_.available() <= static_cast<std::size_t>(ready_)) break;
+    const Worker& w = workers_[i];
+    if (!w.sent.empty() && w.sent.size() <= w.last_batch) send_batch(i, batch_size());
+  }
+  served_.clear();
 }
 
 // Queue dry and someone idle: ask busy workers to share (one ask per idle worker), the
 // one whose unit has run longest first.
 void Master::ask_for_donations() {
-  int idle = 0;
-  for (const Worker& w : workers_) idle += w.ready && w.sent.empty() ? 1 : 0;
+  const int idle = static_cast<int>(idle_.size());
   while (asks_outstanding_ < idle) {
     int best = -1;
     for (int i = 1; i < world_.size(); ++i) {

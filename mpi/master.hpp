@@ -6,6 +6,7 @@
 #pragma once
 
 #include <deque>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -31,17 +32,27 @@ class Master {
   /// may be deep in a unit (PROTOCOL.md, "Termination"); it does not return then.
   RunOutcome run();
 
+  /// Where the master's CPU went (tests/bench/run_master_throughput): rounds of its loop
+  /// that received something, and rounds that found the mailbox empty (then it naps).
+  struct Load {
+    double busy_cpu = 0.0, idle_cpu = 0.0;  // CPU seconds of this thread
+    std::uint64_t busy_rounds = 0, idle_rounds = 0;
+  };
+  const Load& load() const { return load_; }
+
   /// Batches: the master aims at kBatchSeconds of work per Work message (estimated from
   /// the mean unit time seen so far), at most kMaxBatch units, and at most a
-  /// 1/(2·workers) share of the units waiting (guided self-scheduling).
-  static constexpr double kBatchSeconds = 0.05;
-  static constexpr std::size_t kMaxBatch = 256;
+  /// 1/(2·workers) share of the units waiting (guided self-scheduling). Queued items of
+  /// one cell and search in a batch travel merged into one item.
+  static constexpr double kBatchSeconds = 0.2;
+  static constexpr std::size_t kMaxBatch = 1024;
 
  private:
   struct Sent {  // a unit handed out, no outcome yet
     Unit::Kind kind = Unit::Kind::Item;
     std::uint64_t id = 0;  // item id (replaced by the kept part's after a donation)
     std::int32_t cell = 0;
+    std::uint32_t items = 1;  // queued items merged into it
   };
   struct Worker {
     int pid = 0;
@@ -81,11 +92,15 @@ class Master {
   // its outcomes to the master.
   std::vector<boost::mpi::request> sends_;
   int ready_ = 0;                // workers that said Hello
+  std::set<int> idle_;           // ready workers with nothing sent
+  std::vector<int> served_;      // workers that sent outcomes this round (and are not idle)
+  double last_sweep_ = -1e9;
   int asks_outstanding_ = 0;
   double now_ = 0.0, last_progress_ = -1e9;
   // Mean seconds of the units of each kind seen so far (batch sizes).
   double item_seconds_ = 0.0, cell_seconds_ = 0.0;
   std::uint64_t items_seen_ = 0, cells_seen_ = 0;
+  Load load_;
 };
 
 }  // namespace thom

@@ -75,7 +75,11 @@ struct Donation {
   std::vector<FlatBox> given;   // boxes for another worker (empty: nothing donated)
   std::vector<FlatBox> kept;    // boxes this worker continues with
   template <class Ar>
-  void serialize(Ar& ar, unsigned) { ar & partial & given & kept; }
+  void serialize(Ar& ar, unsigned) {
+    ar & partial;
+    boost::serialization::serialize_boxes(ar, given);
+    boost::serialization::serialize_boxes(ar, kept);
+  }
 };
 
 struct Progress {
@@ -86,3 +90,11 @@ struct Progress {
 };
 
 }  // namespace thom::protocol
+
+THOM_PLAIN_SERIALIZABLE(thom::protocol::Hello)
+THOM_PLAIN_SERIALIZABLE(thom::protocol::UnitOrder)
+THOM_PLAIN_SERIALIZABLE(thom::protocol::Work)
+THOM_PLAIN_SERIALIZABLE(thom::protocol::Outcome)
+THOM_PLAIN_SERIALIZABLE(thom::protocol::Results)
+THOM_PLAIN_SERIALIZABLE(thom::protocol::Donation)
+THOM_PLAIN_SERIALIZABLE(thom::protocol::Progress)

@@ -7,6 +7,8 @@
 #pragma once
 
 #include <boost/serialization/array.hpp>
+#include <boost/serialization/level.hpp>
+#include <boost/serialization/tracking.hpp>
 #include <boost/serialization/string.hpp>
 #include <boost/serialization/utility.hpp>
 #include <boost/serialization/vector.hpp>
@@ -72,9 +74,21 @@ void serialize(Ar& ar, thom::SearchStats& s, unsigned) {
   ar & s.boxes & s.newton_calls & s.bisections & s.excluded & s.solutions & s.indeterminate;
 }
 
+static_assert(sizeof(thom::FlatBox) == 8 * sizeof(double), "FlatBox is 8 contiguous doubles");
+// Boxes travel as one array of doubles (one copy, not one call per bound): a batch of
+// merged items holds thousands.
+template <class Ar>
+void serialize_boxes(Ar& ar, std::vector<thom::FlatBox>& boxes) {
+  std::uint64_t n = boxes.size();
+  ar & n;
+  if (Ar::is_loading::value) boxes.resize(n);
+  if (n > 0) ar & make_array(reinterpret_cast<double*>(boxes.data()), n * std::tuple_size_v<thom::FlatBox>);
+}
+
 template <class Ar>
 void serialize(Ar& ar, thom::WorkItem& w, unsigned) {
-  ar & w.id & w.cell & w.kind & w.boxes;
+  ar & w.id & w.cell & w.kind;
+  serialize_boxes(ar, w.boxes);
 }
 
 template <class Ar>
@@ -113,7 +127,8 @@ void serialize(Ar& ar, thom::Unit& u, unsigned) {
 
 template <class Ar>
 void serialize(Ar& ar, thom::ItemOutcome& o, unsigned) {
-  ar & o.result & o.rest;
+  ar & o.result;
+  serialize_boxes(ar, o.rest);
 }
 
 template <class Ar>
@@ -137,3 +152,27 @@ void serialize(Ar& ar, thom::CellOutcome& o, unsigned v) {
 }
 
 }  // namespace boost::serialization
+
+// Plain values: no class information and no object tracking in the archives (each costs
+// a lookup per object; a batch carries thousands).
+#define THOM_PLAIN_SERIALIZABLE(T)                                      \
+  BOOST_CLASS_IMPLEMENTATION(T, boost::serialization::object_serializable) \
+  BOOST_CLASS_TRACKING(T, boost::serialization::track_never)
+THOM_PLAIN_SERIALIZABLE(thom::Interval)
+THOM_PLAIN_SERIALIZABLE(thom::Box<2>)
+THOM_PLAIN_SERIALIZABLE(thom::Box<4>)
+THOM_PLAIN_SERIALIZABLE(thom::Parameters)
+THOM_PLAIN_SERIALIZABLE(thom::CuspRecord)
+THOM_PLAIN_SERIALIZABLE(thom::BallRoot)
+THOM_PLAIN_SERIALIZABLE(thom::UndecidedBox<2>)
+THOM_PLAIN_SERIALIZABLE(thom::UndecidedBox<4>)
+THOM_PLAIN_SERIALIZABLE(thom::SearchStats)
+THOM_PLAIN_SERIALIZABLE(thom::WorkItem)
+THOM_PLAIN_SERIALIZABLE(thom::ItemResult)
+THOM_PLAIN_SERIALIZABLE(thom::NodeRecord)
+THOM_PLAIN_SERIALIZABLE(thom::CaseReport)
+THOM_PLAIN_SERIALIZABLE(thom::InternalMotion)
+THOM_PLAIN_SERIALIZABLE(thom::CellResolution)
+THOM_PLAIN_SERIALIZABLE(thom::Unit)
+THOM_PLAIN_SERIALIZABLE(thom::ItemOutcome)
+THOM_PLAIN_SERIALIZABLE(thom::CellOutcome)

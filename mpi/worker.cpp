@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <deque>
 #include <map>
@@ -75,11 +76,15 @@ class WorkerRank {
     bool ends_batch = false;
   };
 
-  // Blocks until the master sends something, without spinning a core.
+  // Blocks until the master sends something, without spinning a core: naps from 0.1 ms,
+  // doubling up to 2 ms while nothing comes (many idle ranks on few cores must not eat
+  // the master's CPU; a worker holds its next batch ahead, so it rarely waits at all).
   mpi::status wait_for_master() {
+    auto nap = std::chrono::microseconds(100);
     while (true) {
       if (auto st = world_.iprobe(0, mpi::any_tag)) return *st;
-      std::this_thread::sleep_for(std::chrono::microseconds(200));
+      std::this_thread::sleep_for(nap);
+      nap = std::min(2 * nap, std::chrono::microseconds(2000));
     }
   }
 
@@ -163,11 +168,12 @@ class WorkerRank {
   }
 
   // tests/bench: sleep instead of searching, in naps short enough to keep the mailbox
-  // served; the outcome carries nothing but its bookkeeping.
+  // served; the outcome carries nothing but its bookkeeping (and the synthetic cuts).
   protocol::Outcome run_synthetic(const protocol::UnitOrder& order) {
     const bool item = order.unit.kind == Unit::Kind::Item;
-    const double seconds = item ? synthetic_.item_seconds : synthetic_.cell_seconds;
-    const double end = steady_seconds() + seconds;
+    const std::vector<FlatBox>& boxes = order.unit.item.boxes;
+    const double seconds = item ? synthetic_.item_seconds * static_cast<double>(boxes.size()) : synthetic_.cell_seconds;
+    const double start = steady_seconds(), end = start + seconds;
     for (double left = seconds; left > 0; left = end - steady_seconds()) {
       std::this_thread::sleep_for(std::chrono::duration<double>(std::min(left, 0.005)));
       poll();
@@ -178,13 +184,20 @@ class WorkerRank {
       o.item.result.id = order.unit.item.id;
       o.item.result.cell = order.unit.item.cell;
       o.item.result.kind = order.unit.item.kind;
-      o.item.result.stats.boxes = 1;
-      o.item.result.seconds = seconds;
+      o.item.result.stats.boxes = boxes.size();
+      o.item.result.seconds = steady_seconds() - start;
+      for (const FlatBox& b : boxes)
+        if (b[7] < synthetic_.item_generations)
+          for (int k = 0; k < 4; ++k) {
+            FlatBox next = b;
+            next[7] = b[7] + 1;
+            o.item.rest.push_back(next);
+          }
     } else {
       o.cell.cell = order.unit.cell;
       o.cell.done = true;
       o.cell.items = o.cell.boxes = 1;
-      o.cell.seconds = seconds;
+      o.cell.seconds = steady_seconds() - start;
     }
     return o;
   }

@@ -10,10 +10,14 @@
 namespace thom {
 
 /// For tests/bench only (never set by thom_mpi): a worker that does not search but
-/// sleeps `seconds` per unit and returns an empty outcome, to measure the master.
+/// sleeps per unit and returns an empty outcome, to measure the master. An item sleeps
+/// `item_seconds` per box and comes back cut at its budget: each of its boxes whose
+/// generation (kept in the last bound, FlatBox[7]) is below `item_generations` returns
+/// as 4 boxes of the next generation; a cell sleeps `cell_seconds`.
 struct SyntheticUnits {
   bool enabled = false;
   double item_seconds = 0.0, cell_seconds = 0.0;
+  int item_generations = 0;
 };
 
 int run_worker(const boost::mpi::communicator& world, const JobConfig& config, SyntheticUnits synthetic = {});

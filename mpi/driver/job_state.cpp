@@ -92,7 +92,7 @@ void JobState::queue_first(std::vector<WorkItem> items) {
   }
 }
 
-Unit JobState::take() {
+Unit JobState::take(std::size_t max_items) {
   fill_queue();
   Unit u;
   if (!queue_.empty()) {
@@ -100,6 +100,14 @@ Unit JobState::take() {
     u.item = std::move(queue_.front());
     queue_.pop_front();
     u.cell = u.item.cell;
+    while (u.items < max_items && !queue_.empty() && queue_.front().cell == u.cell &&
+           queue_.front().kind == u.item.kind) {
+      const WorkItem& next = queue_.front();
+      u.item.boxes.insert(u.item.boxes.end(), next.boxes.begin(), next.boxes.end());
+      queue_.pop_front();
+      --cells_[u.cell].open_items;  // two open items are one now (the cell has more: this one)
+      ++u.items;
+    }
     running_.emplace(u.item.id, u.item);
     return u;
   }

@@ -52,7 +52,10 @@ class JobState {
     return queue_.size();
   }
   /// The next unit; an item becomes running, a cell goes out (until complete_cell).
-  Unit take();
+  /// Up to `max_items` queued items of the same cell and search that follow each other
+  /// are merged into one item holding all their boxes (a coarser item: each box is
+  /// searched alone, so merging changes no result, and the master pays for one item).
+  Unit take(std::size_t max_items = 1);
 
   /// A running item has finished; `r` holds all its conclusions.
   void complete(std::uint64_t id, const ItemResult& r);

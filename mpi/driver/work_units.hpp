@@ -33,7 +33,8 @@ struct Unit {
   enum class Kind : std::int8_t { Item = 0, Cell = 1 };
   Kind kind = Kind::Item;
   std::int32_t cell = 0;
-  WorkItem item;  // Kind::Item only
+  WorkItem item;            // Kind::Item only
+  std::uint32_t items = 1;  // Kind::Item: queued items merged into this one (their boxes)
 };
 
 /// An item run under a budget: its conclusions and, when the budget passed before the

@@ -12,3 +12,10 @@ if(benchmark_FOUND)
 else()
   message(STATUS "Google Benchmark not found: bench_kernels is not built")
 endif()
+
+# The master under load with synthetic units (tests/bench/run_master_throughput runs it
+# under mpirun with many oversubscribed ranks). Not a ctest test.
+if(TARGET thom_parallel)
+  add_executable(bench_master_throughput master_throughput.cpp)
+  target_link_libraries(bench_master_throughput PRIVATE thom_parallel)
+endif()

@@ -19,6 +19,7 @@ struct How {
   bool reverse = false;          // take every unit available, run them last first
   bool donate = false;           // split every item with pending boxes once, after a slice
   std::size_t stop_after = SIZE_MAX;  // units run before stopping
+  std::size_t merge = 1;         // queued items merged into one unit (JobState::take)
 };
 
 // Runs one item unit under the job's budget (with a donation when asked); the outcome
@@ -52,7 +53,7 @@ inline std::size_t run(JobState& job, How how = {}) {
   std::size_t done = 0;
   while (!job.finished() && done < how.stop_after) {
     std::vector<Unit> batch;
-    while (job.has_work() && (batch.empty() || how.reverse)) batch.push_back(job.take());
+    while (job.has_work() && (batch.empty() || how.reverse)) batch.push_back(job.take(how.merge));
     if (how.reverse) std::reverse(batch.begin(), batch.end());
     for (const Unit& u : batch) {
       run_unit(job, u, how.donate);

@@ -141,6 +141,25 @@ TEST(JobStateSplit, ADonationQueuesTheGivenBoxesFirstAndKeepsTheRestRunning) {
   drive::expect_same_results(drive::finished(config(kCaseE, budget(0))), job.snapshot("complete", 1.0, 1, Balance()));
 }
 
+TEST(JobStateMerge, QueuedItemsOfOneSearchTravelAsOne) {
+  JobState job(config(kCaseE));
+  const std::size_t queued = job.queued_items();
+  const Unit u = job.take(5);
+  ASSERT_EQ(u.kind, Unit::Kind::Item);
+  EXPECT_EQ(u.items, 5u);
+  EXPECT_EQ(u.item.boxes.size(), 5u);  // initial items hold one box each
+  EXPECT_EQ(job.queued_items(), queued - 5);
+  EXPECT_EQ(job.progress().items_running, 1u);
+  // Never across searches: the 16 cusp items, then node items.
+  const Unit rest = job.take(100);
+  EXPECT_EQ(rest.items, 11u);
+  EXPECT_EQ(rest.item.kind, SearchKind::Cusp);
+  EXPECT_EQ(job.take(1).item.kind, SearchKind::Node);
+  const RunRecord plain = drive::finished(config(kCaseE));
+  drive::expect_same_results(plain, drive::finished(config(kCaseE), {.merge = 7}));
+  drive::expect_same_results(plain, drive::finished(config(kCaseE, budget(37)), {.donate = true, .merge = 300}));
+}
+
 TEST(JobStateSplit, DonationsEverywhereChangeNoResult) {
   drive::expect_same_results(drive::finished(config(kCaseE)), drive::finished(config(kCaseE), {.donate = true}));
 }
