@@ -66,7 +66,14 @@ int main(int argc, char** argv) {
   synthetic.enabled = true;
   synthetic.item_seconds = synthetic.cell_seconds = unit_seconds;
   synthetic.item_generations = kind == "cut" ? n : 0;
-  if (world.rank() != 0) return thom::run_worker(world, config, synthetic);
+  if (world.rank() != 0) {
+    try {
+      return thom::run_worker(world, config, synthetic);
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "rank %d: %s\n", world.rank(), e.what());
+      return 1;
+    }
+  }
 
   thom::JobState job(config);
   thom::RunFile file(job, argv[4], world.size());
