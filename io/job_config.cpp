@@ -23,9 +23,9 @@ namespace thom {
 namespace {
 
 constexpr std::array<const char*, 4> kSections = {"manipulator", "search", "output", "sweep"};
-constexpr std::array<const char*, 9> kSearchKeys = {
+constexpr std::array<const char*, 10> kSearchKeys = {
     "theta2", "theta3", "cusp_precision", "node_precision", "band_width",
-    "newton", "cusps", "nodes", "singular_set_precision"};
+    "newton", "cusps", "nodes", "singular_set_precision", "item_budget"};
 constexpr std::array<const char*, 3> kOutputKeys = {"file", "flush_seconds", "checkpoint_seconds"};
 constexpr int kRequired = 4;  // d2, d3, d4, r2 (the first four of Parameters::kNames)
 constexpr int kMaxRefineDepth = 20;
@@ -85,6 +85,7 @@ void read_search(JobConfig& c, const ConfigSite& at, const std::string& v) {
   else if (k == "cusps") s.search_cusps = read_yes_no(at, v);
   else if (k == "nodes") s.search_nodes = read_yes_no(at, v);
   else if (k == "singular_set_precision") c.singular_set_precision = read_positive(at, v);
+  else if (k == "item_budget") c.item_budget = static_cast<std::uint64_t>(read_integer(at, v, 0));
   else unknown_key(at, "search");
 }
 
@@ -176,10 +177,10 @@ void check_together(const JobConfig& c, const std::string& path, const std::map<
       throw ConfigError(path, l, k, buf);
     }
   };
-  if (!c.search.search_cusps && !c.search.search_nodes) {
+  if (!c.search.search_cusps && !c.search.search_nodes && !c.search.collision) {
     const auto [l, k] = line_of.at("search.cusps") > line_of.at("search.nodes") ? line("search.cusps", "")
                                                                                  : line("search.nodes", "");
-    throw ConfigError(path, l, k, "cusps = no and nodes = no: there is nothing to search");
+    throw ConfigError(path, l, k, "cusps = no, nodes = no and no collision analysis: there is nothing to search");
   }
   too_coarse("search.cusp_precision", c.search.cusp_precision, joint, "the joint box");
   too_coarse("search.node_precision", c.search.node_precision, joint, "the joint box");
@@ -246,8 +247,8 @@ JobConfig parse_config(const std::string& path, const std::string& text) {
     if (!given[p])
       throw ConfigError(path, manipulator_line, std::string(Parameters::kNames[p]),
                         "missing (required in [manipulator])");
-  check_together(c, path, line_of);
   c.search.collision = read_collision(path, doc, c.manipulator);
+  check_together(c, path, line_of);
   if (c.search.collision && c.sweep.active())
     for (const IniSection& s : doc.sections)
       if (s.name == "sweep")

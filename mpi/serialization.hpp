@@ -1,14 +1,30 @@
-// Boost.Serialization of the math layer's plain data, for MPI messages. Non-intrusive:
-// src/ knows nothing of it.
+// Boost.Serialization of the math layer's and the driver's plain data, for MPI messages.
+// Non-intrusive: src/ and mpi/driver/ know nothing of it.
+//
+// Every field travels. A struct that grows a field must grow here too, or the field would
+// silently not reach the master (a cell's report resolved on a worker loses it): the
+// static_asserts below stop the build when the size of a struct sent whole changes.
 #pragma once
 
 #include <boost/serialization/array.hpp>
+#include <boost/serialization/level.hpp>
+#include <boost/serialization/tracking.hpp>
 #include <boost/serialization/string.hpp>
 #include <boost/serialization/utility.hpp>
 #include <boost/serialization/vector.hpp>
 
-#include "search/work.hpp"
 #include "model/parameters.hpp"
+#include "mpi/driver/work_units.hpp"
+#include "search/work.hpp"
+
+namespace thom::serialization_check {
+// x86-64 / LP64 sizes of the structs serialized field by field below.
+static_assert(sizeof(void*) != 8 || sizeof(ItemResult) == 240, "ItemResult changed: update mpi/serialization.hpp");
+static_assert(sizeof(void*) != 8 || sizeof(CaseReport) == 248, "CaseReport changed: update mpi/serialization.hpp");
+static_assert(sizeof(void*) != 8 || sizeof(NodeRecord) == 176, "NodeRecord changed: update mpi/serialization.hpp");
+static_assert(sizeof(void*) != 8 || sizeof(InternalMotion) == 56, "InternalMotion changed: update mpi/serialization.hpp");
+static_assert(sizeof(void*) != 8 || sizeof(CellOutcome) == 680, "CellOutcome changed: update mpi/serialization.hpp");
+}  // namespace thom::serialization_check
 
 namespace boost::serialization {
 
@@ -58,6 +74,17 @@ void serialize(Ar& ar, thom::SearchStats& s, unsigned) {
   ar & s.boxes & s.newton_calls & s.bisections & s.excluded & s.solutions & s.indeterminate;
 }
 
+static_assert(sizeof(thom::FlatBox) == 2 * thom::kFlatDims * sizeof(double), "FlatBox is 2 kFlatDims contiguous doubles");
+// Boxes travel as one array of doubles (one copy, not one call per bound): a batch of
+// merged items holds thousands.
+template <class Ar>
+void serialize_boxes(Ar& ar, std::vector<thom::FlatBox>& boxes) {
+  std::uint64_t n = boxes.size();
+  ar & n;
+  if (Ar::is_loading::value) boxes.resize(n);
+  if (n > 0) ar & make_array(reinterpret_cast<double*>(boxes.data()), n * std::tuple_size_v<thom::FlatBox>);
+}
+
 template <class Ar>
 void serialize(Ar& ar, thom::PavingBox& b, unsigned) {
   ar & b.box & b.kind & b.det_sign & b.pairs;
@@ -65,7 +92,8 @@ void serialize(Ar& ar, thom::PavingBox& b, unsigned) {
 
 template <class Ar>
 void serialize(Ar& ar, thom::WorkItem& w, unsigned) {
-  ar & w.id & w.cell & w.kind & w.boxes;
+  ar & w.id & w.cell & w.kind;
+  serialize_boxes(ar, w.boxes);
 }
 
 template <class Ar>
@@ -75,4 +103,81 @@ void serialize(Ar& ar, thom::ItemResult& r, unsigned) {
       r.stats & r.seconds & r.paving;
 }
 
+template <class Ar>
+void serialize(Ar& ar, thom::NodeRecord& n, unsigned) {
+  ar & n.first & n.second & n.workspace & n.ball & n.proved_by_pair;
+}
+
+template <class Ar>
+void serialize(Ar& ar, thom::CaseReport& r, unsigned) {
+  ar & r.cusps & r.nodes & r.cusp_undecided & r.node_undecided & r.pair_undecided & r.cusp_stats & r.node_stats &
+      r.cusp_seconds & r.node_seconds & r.ball_roots_at_cusps & r.cusps_without_ball_root & r.cusps_searched &
+      r.nodes_searched & r.cusps_at_centre & r.nodes_at_centre;
+}
+
+template <class Ar>
+void serialize(Ar& ar, thom::InternalMotion& m, unsigned) {
+  ar & m.lines & m.bands & m.set_aside;
+}
+
+template <class Ar>
+void serialize(Ar& ar, thom::CellResolution& r, unsigned) {
+  ar & r.report & r.internal_motion & r.singular_set;
+}
+
+template <class Ar>
+void serialize(Ar& ar, thom::Unit& u, unsigned) {
+  ar & u.kind & u.cell & u.item;
+}
+
+template <class Ar>
+void serialize(Ar& ar, thom::ItemOutcome& o, unsigned) {
+  ar & o.result;
+  serialize_boxes(ar, o.rest);
+}
+
+template <class Ar>
+void save(Ar& ar, const thom::CellOutcome& o, unsigned) {
+  const bool cut = o.cut.has_value();
+  ar << o.cell << o.done << o.resolution << o.finished << cut;
+  if (cut) ar << *o.cut;
+  ar << o.unstarted << o.items << o.boxes << o.seconds;
+}
+template <class Ar>
+void load(Ar& ar, thom::CellOutcome& o, unsigned) {
+  bool cut = false;
+  ar >> o.cell >> o.done >> o.resolution >> o.finished >> cut;
+  o.cut.reset();
+  if (cut) ar >> o.cut.emplace();
+  ar >> o.unstarted >> o.items >> o.boxes >> o.seconds;
+}
+template <class Ar>
+void serialize(Ar& ar, thom::CellOutcome& o, unsigned v) {
+  split_free(ar, o, v);
+}
+
 }  // namespace boost::serialization
+
+// Plain values: no class information and no object tracking in the archives (each costs
+// a lookup per object; a batch carries thousands).
+#define THOM_PLAIN_SERIALIZABLE(T)                                      \
+  BOOST_CLASS_IMPLEMENTATION(T, boost::serialization::object_serializable) \
+  BOOST_CLASS_TRACKING(T, boost::serialization::track_never)
+THOM_PLAIN_SERIALIZABLE(thom::Interval)
+THOM_PLAIN_SERIALIZABLE(thom::Box<2>)
+THOM_PLAIN_SERIALIZABLE(thom::Box<4>)
+THOM_PLAIN_SERIALIZABLE(thom::Parameters)
+THOM_PLAIN_SERIALIZABLE(thom::CuspRecord)
+THOM_PLAIN_SERIALIZABLE(thom::BallRoot)
+THOM_PLAIN_SERIALIZABLE(thom::UndecidedBox<2>)
+THOM_PLAIN_SERIALIZABLE(thom::UndecidedBox<4>)
+THOM_PLAIN_SERIALIZABLE(thom::SearchStats)
+THOM_PLAIN_SERIALIZABLE(thom::WorkItem)
+THOM_PLAIN_SERIALIZABLE(thom::ItemResult)
+THOM_PLAIN_SERIALIZABLE(thom::NodeRecord)
+THOM_PLAIN_SERIALIZABLE(thom::CaseReport)
+THOM_PLAIN_SERIALIZABLE(thom::InternalMotion)
+THOM_PLAIN_SERIALIZABLE(thom::CellResolution)
+THOM_PLAIN_SERIALIZABLE(thom::Unit)
+THOM_PLAIN_SERIALIZABLE(thom::ItemOutcome)
+THOM_PLAIN_SERIALIZABLE(thom::CellOutcome)

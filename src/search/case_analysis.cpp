@@ -116,7 +116,7 @@ std::vector<WorkItem> CaseAnalysis::initial_items(std::int32_t cell, std::uint64
     }
   }
   if (collision_)
-    for (const FlatBox& b : collision_->item_boxes()) add(SearchKind::Collision, b);
+    add_all(SearchKind::Collision, collision_->item_boxes());
   return items;
 }
 

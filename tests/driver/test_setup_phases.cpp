@@ -5,7 +5,7 @@
 
 #include <chrono>
 
-#include "mpi/job_state.hpp"
+#include "mpi/driver/job_state.hpp"
 #include "search/cancel.hpp"
 #include "search/internal_motion.hpp"
 #include "search/sweep.hpp"
@@ -43,16 +43,19 @@ TEST(LazyGrid, AHugeSweepStartsAtOnceAndHoldsFewCells) {
   const JobConfig c = parse_config("h.cfg", kBase + "[sweep]\nd3 = [0.5, 3] / 40000\nd4 = [0.2, 2] / 40000\n");
   const auto t0 = std::chrono::steady_clock::now();
   JobState job(c);
-  ASSERT_TRUE(job.has_queued());
+  ASSERT_TRUE(job.has_work());
+  const Unit first = job.take();  // a sweep's cells go out whole, made as they are taken
+  EXPECT_EQ(first.kind, Unit::Kind::Cell);
   EXPECT_LT(seconds_since(t0), 5.0);
   const RunRecord r = job.snapshot("interrupted", 0.0, 1, Balance());
-  EXPECT_LT(r.cells.size(), 1000u);
+  EXPECT_EQ(r.cells.size(), 1u);
   EXPECT_EQ(r.grid_end, 1'600'000'000u);
   EXPECT_EQ(r.grid_next, r.cells.size());
   EXPECT_EQ(job.progress().cells, 1'600'000'000u);
   // A slice knows its own range.
   JobState slice(c, {3, 4});
-  ASSERT_TRUE(slice.has_queued());
+  ASSERT_TRUE(slice.has_work());
+  slice.take();
   const RunRecord s = slice.snapshot("interrupted", 0.0, 1, Balance());
   EXPECT_EQ(s.grid_end, 1'600'000'000u);
   EXPECT_EQ(s.grid_next, 1'200'000'000u + s.cells.size());
@@ -60,14 +63,12 @@ TEST(LazyGrid, AHugeSweepStartsAtOnceAndHoldsFewCells) {
 
 TEST(LazyGrid, QueuingStopsWhenASignalAsks) {
   NoCancel restore;
-  // Made without searches (the config refuses that): every cell finishes as it is
-  // queued, so the queue never fills and one has_queued() runs through the whole grid.
+  // Making a grid cell as it is taken looks at the signal first.
   JobConfig c = parse_config("h.cfg", kBase + "[sweep]\nd3 = [0.5, 3] / 40000\nd4 = [0.2, 2] / 40000\n");
-  c.search.search_cusps = c.search.search_nodes = false;
   JobState job(c);
   request_cancel(15);
   try {
-    job.has_queued();
+    job.take();
     ADD_FAILURE() << "not cancelled";
   } catch (const Cancelled& e) {
     EXPECT_EQ(e.signal, 15);
@@ -117,7 +118,7 @@ TEST(Resume, ACellCutShortWhileFinishingIsFinishedNotSearchedAgain) {
   const JobConfig c = parse_config("e.cfg", kBase);
   JobState whole(c);
   std::vector<WorkItem> items;
-  while (whole.has_queued()) items.push_back(whole.pop());
+  while (whole.has_work()) items.push_back(whole.take().item);
   ASSERT_GT(items.size(), 1u);
   RunRecord cut = whole.snapshot("interrupted", 0.0, 1, Balance());  // every item running
   for (const WorkItem& w : items) whole.complete(w.id, whole.analysis(w.cell).run(w));

@@ -322,7 +322,8 @@ def test_item5_edited_result_files_are_refused(work):
         "r2.h5": set_config(config.replace("r2 = 0.5", "r2 = 0.9")),
         "status.h5": lambda f: f.attrs.__setitem__("status", "complete"),
         "parameters.h5": lambda f: f["parameters"].__setitem__((3, 1), 0.9),
-        "checkpoint.h5": lambda f: f["checkpoint/boxes"].__setitem__((0, 0, 0), 0.125),
+        # A sweep's cells go out whole: its checkpoint is the grid's progress and the cells.
+        "checkpoint.h5": lambda f: f["checkpoint"].attrs.__setitem__("grid_next", f["checkpoint"].attrs["grid_next"] - 1),
     }
     for name, fn in cases.items():
         path = variant(name, fn)

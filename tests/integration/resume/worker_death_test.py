@@ -42,8 +42,11 @@ def run(thom, mpiexec, cfg, workdir):
     out = os.path.join(workdir, "died.h5")
     log = out + ".log"
     proc = jobs.start(mpiexec, 3, [thom, cfg, "-o", out, "--quiet"], log)
-    _, first = jobs.wait_for(proc, out, lambda status, n: n > 0, 60, "run with 3 ranks")
-    jobs.wait_for(proc, out, lambda status, n: n <= 0.6 * first, 60, "run with 3 ranks")
+    # Kill once some cells are done while much is still pending (both workers busy).
+    def midway(f):
+        done = int(f["cells/complete"][()].sum())
+        return f.attrs["status"] == "running" and done >= 2 and jobs.state(out)[1] >= 8
+    jobs.wait_for_file(proc, out, midway, 60, "run with 3 ranks")
     victims = [pid for pid in jobs.session_pids(proc.pid) if rank_of(pid) == VICTIM]
     if len(victims) != 1:
         jobs.kill_job(proc)

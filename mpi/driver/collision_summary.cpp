@@ -1,4 +1,4 @@
-#include "mpi/collision_summary.hpp"
+#include "mpi/driver/collision_summary.hpp"
 
 #include <cstdio>
 

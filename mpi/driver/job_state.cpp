@@ -1,10 +1,10 @@
-#include "mpi/job_state.hpp"
+#include "mpi/driver/job_state.hpp"
 
 #include <algorithm>
 #include <stdexcept>
 
-#include "mpi/cell_order.hpp"
-#include "mpi/verification.hpp"
+#include "mpi/driver/cell_order.hpp"
+#include "mpi/driver/verification.hpp"
 #include "search/cancel.hpp"
 #include "search/sweep.hpp"
 
@@ -23,7 +23,8 @@ void collect_result(CellState& s, const ItemResult& r) {
 
 // Nothing is computed here (no analysis, no grid): a signal during set-up finds the
 // master in its loop, which fills the queue as it runs.
-JobState::JobState(const JobConfig& config, std::pair<int, int> slice) : config_(config) {
+JobState::JobState(const JobConfig& config, std::pair<int, int> slice)
+    : config_(config), whole_cells_(config.sweep.active()) {
   if (config_.sweep.active()) {
     // The k-th of `parts` contiguous slices; the grid's cell count fits 31 bits (config).
     const std::uint64_t n = sweep_cell_count(config_.sweep), k = slice.first, parts = slice.second;
@@ -34,7 +35,8 @@ JobState::JobState(const JobConfig& config, std::pair<int, int> slice) : config_
   }
 }
 
-JobState::JobState(const JobConfig& config, RunRecord resumed) : config_(config) {
+JobState::JobState(const JobConfig& config, RunRecord resumed)
+    : config_(config), whole_cells_(config.sweep.active()) {
   previous_wall_ = resumed.wall_seconds;
   next_id_ = resumed.next_item_id;
   grid_next_ = resumed.grid_next;
@@ -52,28 +54,27 @@ JobState::JobState(const JobConfig& config, RunRecord resumed) : config_(config)
     cells_[w.cell].queued = true;
     queue_.push_back(std::move(w));
   }
-  // An open cell without outstanding items was never queued (a cell is finished as soon
-  // as its last item is in): fill_queue makes its items.
+  // An open cell without outstanding items was not begun, was out whole (its work is
+  // lost with the run that held it), or had all its items in but its finishing cut
+  // short: in a sweep it goes out whole again, in a single case fill_queue makes its
+  // items or finishes it.
+  if (whole_cells_)
+    for (const Cell& c : cells_) cells_waiting_ += !c.queued && !c.state.complete ? 1 : 0;
 }
 
+// A sweep hands its cells out whole (take); grid cells are made there as they are needed.
 void JobState::fill_queue() {
-  while (queue_.size() < kLowWater) {
+  if (whole_cells_) return;
+  while (queue_.size() < kLowWater && next_unqueued_ < cells_.size()) {
     throw_if_cancelled();
-    if (grid_next_ < grid_end_) {
-      add_cell(sweep_cell(config_.manipulator, config_.sweep, grid_next_++), -1, 0);
-      queue_items(static_cast<int>(cells_.size()) - 1);
-    } else if (next_unqueued_ < cells_.size()) {
-      const int c = static_cast<int>(next_unqueued_++);
-      Cell& cc = cells_[c];
-      if (cc.queued || cc.state.complete) continue;
-      if (cc.state.collected.cusp_items + cc.state.collected.node_items > 0) {
-        cc.queued = true;  // its items are all done: only its finishing was cut short
-        finish_cell(c);
-      } else {
-        queue_items(c);
-      }
+    const int c = static_cast<int>(next_unqueued_++);
+    Cell& cc = cells_[c];
+    if (cc.queued || cc.state.complete) continue;
+    if (cc.state.collected.cusp_items + cc.state.collected.node_items > 0) {
+      cc.queued = true;  // its items are all done: only its finishing was cut short
+      finish_cell(c);
     } else {
-      break;
+      queue_items(c);
     }
   }
 }
@@ -84,6 +85,7 @@ void JobState::add_cell(const Parameters& p, std::int32_t parent, std::int32_t d
   c.state.parent = parent;
   c.state.depth = depth;
   cells_.push_back(std::move(c));
+  if (whole_cells_) ++cells_waiting_;
 }
 
 CaseAnalysis& JobState::analysis(int cell) {
@@ -103,18 +105,52 @@ void JobState::queue_items(int cell) {
   if (cells_[cell].open_items == 0) finish_cell(cell);
 }
 
-WorkItem JobState::pop() {
-  WorkItem w = std::move(queue_.front());
-  queue_.pop_front();
-  running_[w.id] = w;
-  return w;
+void JobState::queue_first(std::vector<WorkItem> items) {
+  for (auto it = items.rbegin(); it != items.rend(); ++it) {
+    ++cells_[it->cell].open_items;
+    queue_.push_front(std::move(*it));
+  }
 }
 
-void JobState::requeue(std::uint64_t id) {
-  auto it = running_.find(id);
-  if (it == running_.end()) return;
-  queue_.push_front(std::move(it->second));
-  running_.erase(it);
+Unit JobState::take(std::size_t max_items) {
+  fill_queue();
+  Unit u;
+  if (!queue_.empty()) {
+    u.kind = Unit::Kind::Item;
+    u.item = std::move(queue_.front());
+    queue_.pop_front();
+    u.cell = u.item.cell;
+    while (u.items < max_items && !queue_.empty() && queue_.front().cell == u.cell &&
+           queue_.front().kind == u.item.kind) {
+      const WorkItem& next = queue_.front();
+      u.item.boxes.insert(u.item.boxes.end(), next.boxes.begin(), next.boxes.end());
+      queue_.pop_front();
+      --cells_[u.cell].open_items;  // two open items are one now (the cell has more: this one)
+      ++u.items;
+    }
+    running_.emplace(u.item.id, u.item);
+    return u;
+  }
+  if (cells_waiting_ == 0 && grid_next_ == grid_end_) throw std::logic_error("JobState::take: no work");
+  // The grid's cells first, each made as it is taken (cells_ grows with the cells taken,
+  // not with the grid); then the cells added since (children, verification designs).
+  if (grid_next_ < grid_end_) {
+    throw_if_cancelled();
+    add_cell(sweep_cell(config_.manipulator, config_.sweep, grid_next_++), -1, 0);
+    u.kind = Unit::Kind::Cell;
+    u.cell = static_cast<std::int32_t>(cells_.size() - 1);
+    cells_.back().out = true;
+    --cells_waiting_;
+    ++cells_out_;
+    return u;
+  }
+  while (cells_[next_whole_].queued || cells_[next_whole_].state.complete || cells_[next_whole_].out) ++next_whole_;
+  u.kind = Unit::Kind::Cell;
+  u.cell = static_cast<std::int32_t>(next_whole_);
+  cells_[next_whole_].out = true;
+  --cells_waiting_;
+  ++cells_out_;
+  return u;
 }
 
 void JobState::complete(std::uint64_t id, const ItemResult& r) {
@@ -125,6 +161,21 @@ void JobState::complete(std::uint64_t id, const ItemResult& r) {
   collect_result(cells_[cell].state, r);
   ++items_done_;
   close_item(cell);
+}
+
+void JobState::give_back(std::uint64_t id, const ItemResult& partial, std::vector<FlatBox> rest) {
+  auto it = running_.find(id);
+  if (it == running_.end()) throw std::logic_error("budget cut of an item that is not running");
+  const WorkItem original = std::move(it->second);
+  running_.erase(it);
+  collect_result(cells_[original.cell].state, partial);
+  ++items_done_;
+  ++cuts_;
+  std::vector<WorkItem> pieces;
+  for (std::vector<FlatBox>& p : cut_into_pieces(std::move(rest)))
+    pieces.push_back(WorkItem{next_id_++, original.cell, original.kind, std::move(p)});
+  queue_first(std::move(pieces));
+  close_item(original.cell);
 }
 
 std::uint64_t JobState::split(std::uint64_t id, const ItemResult& partial, std::vector<FlatBox> given,
@@ -152,31 +203,67 @@ std::uint64_t JobState::split(std::uint64_t id, const ItemResult& partial, std::
   return kept_id;
 }
 
+void JobState::complete_cell(CellOutcome o) {
+  if (o.cell < 0 || static_cast<std::size_t>(o.cell) >= cells_.size() || !cells_[o.cell].out)
+    throw std::logic_error("outcome for a cell that is not out");
+  Cell& c = cells_[o.cell];
+  c.out = false;
+  --cells_out_;
+  items_done_ += o.items;  // items begun: finished, or cut with their rest queued
+  if (o.done) {
+    conclude_cell(o.cell, std::move(o.resolution));
+    return;
+  }
+  // Cut at its budget: split here from now on, with what it found so far.
+  ++cuts_;
+  c.queued = true;
+  for (const ItemResult& r : o.finished) collect_result(c.state, r);
+  std::vector<WorkItem> items;
+  if (o.cut) {
+    collect_result(c.state, o.cut->result);
+    for (std::vector<FlatBox>& p : cut_into_pieces(std::move(o.cut->rest)))
+      items.push_back(WorkItem{0, o.cell, o.cut->result.kind, std::move(p)});
+  }
+  for (WorkItem& w : o.unstarted) items.push_back(std::move(w));
+  for (WorkItem& w : items) {
+    w.id = next_id_++;
+    w.cell = o.cell;
+  }
+  queue_first(std::move(items));
+  if (c.open_items == 0) finish_cell(o.cell);
+}
+
 void JobState::close_item(int cell) {
   if (--cells_[cell].open_items == 0) finish_cell(cell);
 }
 
 void JobState::finish_cell(int cell) {
-  if (cells_[cell].state.role == CellRole::Verification) return finish_verification(cell);
   // What may be cancelled (the analysis, the singular-set cover) comes before the cell
   // changes: cancelled, it is an open cell without items whose results are all in, which
-  // fill_queue finishes (not queues again) after a resume.
+  // is finished (or goes out whole again) after a resume. Hence a copy of the results.
   CaseAnalysis& a = analysis(cell);
-  std::vector<Box<2>> singular;
-  if (config_.singular_set_precision > 0.0) singular = singular_set_boxes(a.readings(), config_.singular_set_precision);
+  const CellState& s = cells_[cell].state;
+  CellResolution r = resolve_cell(s.collected, a, singular_set_precision(config_, s.role));
+  std::optional<CollisionReport> collision;
+  if (a.collision()) collision = resolve_collision(*a.collision(), s.collision_collected, r.report);
+  conclude_cell(cell, std::move(r), std::move(collision));
+}
+
+void JobState::conclude_cell(int cell, CellResolution resolution, std::optional<CollisionReport> collision) {
   CellState& s = cells_[cell].state;
-  s.report = s.collected.resolve(a);
-  s.internal_motion = a.internal_motion();
-  s.singular_set = std::move(singular);
+  s.report = std::move(resolution.report);
   s.complete = true;
   s.seconds = s.report.cusp_seconds + s.report.node_seconds;
-  if (a.collision()) {
-    s.collision = resolve_collision(*a.collision(), s.collision_collected, s.report);
+  if (collision) {
+    s.collision = std::move(*collision);
     s.seconds += s.collision.seconds;
   }
   s.collected = CaseCollector();  // the report holds what is kept
   s.collision_collected = CollisionCollector();
   cells_[cell].analysis.reset();
+  if (s.role == CellRole::Verification) return conclude_verification(cell);
+  s.internal_motion = std::move(resolution.internal_motion);
+  s.singular_set = std::move(resolution.singular_set);
   if (fully_proved(s.report)) {
     s.status = CellStatus::Proved;
     if (config_.sweep.active()) add_verification_cells(cell);
@@ -188,7 +275,8 @@ void JobState::finish_cell(int cell) {
     // checkpoint must then hold all of them (open, without items).
     const std::size_t first = cells_.size();
     for (const Parameters& child : refine_cell(parent, config_.sweep)) add_cell(child, cell, depth);
-    for (std::size_t c = first; c < cells_.size(); ++c) queue_items(static_cast<int>(c));
+    if (!whole_cells_)
+      for (std::size_t c = first; c < cells_.size(); ++c) queue_items(static_cast<int>(c));
   } else {
     s.status = CellStatus::Boundary;
   }
@@ -206,13 +294,8 @@ void JobState::add_verification_cells(int cell) {
   }
 }
 
-void JobState::finish_verification(int cell) {
+void JobState::conclude_verification(int cell) {
   CellState& s = cells_[cell].state;
-  s.report = s.collected.resolve(analysis(cell));
-  s.complete = true;
-  s.seconds = s.report.cusp_seconds + s.report.node_seconds;
-  s.collected = CaseCollector();
-  cells_[cell].analysis.reset();
   const bool proved = fully_proved(s.report);
   s.status = proved ? CellStatus::Proved : CellStatus::Boundary;
   VerifyRecord v;
@@ -232,7 +315,9 @@ JobState::Progress JobState::progress() const {
   p.items_done = items_done_;
   p.items_queued = queue_.size();
   p.items_running = running_.size();
+  p.cuts = cuts_;
   p.cells = cells_.size() + (grid_end_ - grid_next_);
+  p.cells_out = cells_out_;
   for (const Cell& c : cells_) {
     const CellState& s = c.state;
     if (s.complete) {
