@@ -23,8 +23,8 @@ namespace thom {
 namespace {
 
 constexpr std::array<const char*, 4> kSections = {"manipulator", "search", "output", "sweep"};
-constexpr std::array<const char*, 10> kSearchKeys = {
-    "theta2", "theta3", "cusp_precision", "node_precision", "band_width",
+constexpr std::array<const char*, 11> kSearchKeys = {
+    "theta2", "theta3", "cusp_precision", "node_precision", "floor", "band_width",
     "newton", "cusps", "nodes", "singular_set_precision", "item_budget"};
 constexpr std::array<const char*, 3> kOutputKeys = {"file", "flush_seconds", "checkpoint_seconds"};
 constexpr int kRequired = 4;  // d2, d3, d4, r2 (the first four of Parameters::kNames)
@@ -32,6 +32,8 @@ constexpr int kMaxRefineDepth = 20;
 constexpr int kMaxVerify = 1000;
 constexpr double kMaxAngle = 6.283185307179586;  // 2π, rounded down
 constexpr double kMaxLength = 1e6;
+// Below this, boxes of angles near π (one ulp: 4.4e-16) cannot be cut in two.
+constexpr double kMinFloor = 1e-15;
 
 template <std::size_t N>
 bool listed(const std::array<const char*, N>& names, const std::string& s) {
@@ -73,6 +75,13 @@ NewtonOperator read_newton(const ConfigSite& at, const std::string& v) {
   at.fail("expected 'hansen-sengupta' or 'krawczyk', got '" + excerpt(v) + "'");
 }
 
+double read_floor(const ConfigSite& at, const std::string& v) {
+  const double f = read_positive(at, v);
+  if (!(f >= kMinFloor))
+    at.fail("must be at least 1e-15 (boxes of angles near pi cannot be cut in two below it), got '" + excerpt(v) + "'");
+  return f;
+}
+
 void read_search(JobConfig& c, const ConfigSite& at, const std::string& v) {
   SearchSettings& s = c.search;
   const std::string& k = at.key;
@@ -80,6 +89,7 @@ void read_search(JobConfig& c, const ConfigSite& at, const std::string& v) {
   else if (k == "theta3") s.theta3 = read_joint_range(at, v);
   else if (k == "cusp_precision") s.cusp_precision = read_positive(at, v);
   else if (k == "node_precision") s.node_precision = read_positive(at, v);
+  else if (k == "floor") s.floor = read_floor(at, v);
   else if (k == "band_width") s.band_width = read_positive(at, v);
   else if (k == "newton") s.newton = read_newton(at, v);
   else if (k == "cusps") s.search_cusps = read_yes_no(at, v);

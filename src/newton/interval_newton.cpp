@@ -3,6 +3,8 @@
 #include <Eigen/LU>
 #include <stdexcept>
 
+#include "newton/mean_value.hpp"
+
 namespace thom {
 
 template <int N>
@@ -23,16 +25,23 @@ namespace {
 template <int N>
 bool image(const SquareSystem<N>& sys, const Box<N>& x, const IMatrix<N>& jac, NewtonOperator op,
            Box<N>& out, bool& interior, bool& empty) {
-  Eigen::Matrix<double, N, N> y;
-  if (!preconditioner<N>(jac, y)) return false;
   const Point<N> c = midpoint<N>(x);
   const IVector<N> fc = sys.value(point_box<N>(c));
-  const IVector<N> yf = mul<N>(y, fc);
-  const IMatrix<N> a = mul<N>(y, jac);
   Box<N> d;  // X − c
   for (int i = 0; i < N; ++i) d(i) = x(i) - Interval(c(i));
-  interior = true;
+  interior = false;
   empty = false;
+  // The mean-value form, row by row: it needs no regular F'(X).
+  if (mean_value_excludes<N>(fc, jac, d)) return empty = true;
+  Eigen::Matrix<double, N, N> y;
+  if (!preconditioner<N>(jac, y)) return false;
+  const IVector<N> yf = mul<N>(y, fc);
+  const IMatrix<N> a = mul<N>(y, jac);
+  // And preconditioned: near a nearly singular root set, a row of Y is close to the
+  // combination of the equations that the near-roots cannot satisfy; the operators below
+  // divide by its diagonal, which then holds 0.
+  if (mean_value_excludes<N>(yf, a, d)) return empty = true;
+  interior = true;
   if (op == NewtonOperator::Krawczyk) {
     for (int i = 0; i < N; ++i) {
       Interval s = Interval(c(i)) - yf(i);

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <limits>
 #include <stdexcept>
 
 #include "search/ball_domain.hpp"
@@ -47,6 +48,9 @@ CaseAnalysis::CaseAnalysis(const Parameters& params, const SearchSettings& setti
       box_(std::make_unique<CaseSystems>(params, settings.search_nodes ? settings.cover_depth : 0)),
       im_(internal_motion_of(box_->map, settings)),
       domain_(settings.theta2, settings.theta3, im_.set_aside ? im_.bands : std::vector<Interval>{}) {
+  // Over a parameter box the roots of each system fill regions, not points: below the
+  // precision deeper boxes decide nothing more, so there is no attack (deep_attack.hpp).
+  if (interval_parameters(params)) settings_.floor = std::numeric_limits<double>::infinity();
   if (settings.collision)
     collision_ = std::make_unique<CollisionAnalysis>(box_->map, settings.collision, settings.theta2, settings.theta3);
   if (!settings.search_cusps || im_.set_aside || !covers_circle(settings.theta2) || !covers_circle(settings.theta3))
@@ -57,7 +61,7 @@ CaseAnalysis::CaseAnalysis(const Parameters& params, const SearchSettings& setti
   for (const int q : *swept_)
     if (q >= 0) centre[q] = Interval(mid(params[q]));
   centre_ = std::make_unique<CaseSystems>(centre, settings.search_nodes ? settings.cover_depth : 0);
-  centre_settings_ = settings;
+  centre_settings_ = settings;  // the centre is a point: the attack is on
   centre_settings_.cusp_precision = std::min(settings.cusp_precision, kCentrePrecision);
 }
 

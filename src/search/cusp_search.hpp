@@ -1,5 +1,5 @@
-// Branch and bound for cusps on joint boxes: exclusion by σ and by the cusp system,
-// interval Newton, and the checks of paper §4.2.1 on every root (σ may vanish, w ≠ 0,
+// Branch and bound for cusps on joint boxes: exclusion by σ and by the cusp system (each
+// also by its mean-value form), interval Newton, and the checks of paper §4.2.1 on every root (σ may vanish, w ≠ 0,
 // Df ≠ 0, and off the internal-motion lines: line_roots.hpp) before anything is called
 // a cusp.
 #pragma once
@@ -20,7 +20,11 @@ class CuspProblem {
 
   CuspProblem(const CuspSystem& system, const JointDomain& domain, const SearchSettings& settings);
 
-  void process(const Box<2>& x, std::vector<Box<2>>& children, SearchStats& stats);
+  void process(const Box<2>& x, std::vector<Box<2>>& children, SearchStats& stats) {
+    step(x, children, stats, false);
+  }
+  /// One box; `deep`: below the precision, down to the floor (deep_attack.hpp).
+  void step(const Box<2>& x, std::vector<Box<2>>& children, SearchStats& stats, bool deep);
 
   std::vector<CuspRecord> cusps;
   std::vector<UndecidedBox<2>> undecided;

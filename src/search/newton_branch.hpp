@@ -1,7 +1,9 @@
 // The branching step the searches share once a box passed their cheap exclusion tests:
-// one interval Newton step (empty: excluded; unique: certify; a good contraction: keep
-// the contracted box), ε-inflation near a root (the root often sits on the border),
-// then undecided at the precision or bisection along the largest smear.
+// one interval Newton step (with the mean-value form's exclusion, mean_value.hpp) (empty: excluded;
+// unique: certify; a good contraction: keep the contracted box), ε-inflation near a root
+// (the root often sits on the border), then bisection along the largest smear — or, for
+// a box narrower than `limit_width`, `at_limit` (the attack below the precision,
+// deep_attack.hpp, or the floor).
 #pragma once
 
 #include <vector>
@@ -17,10 +19,10 @@ namespace thom {
 template <int N>
 int smear_direction(const IMatrix<N>& jac, const Box<N>& x);
 
-template <int N, class Certify>
+template <int N, class Certify, class AtLimit>
 void newton_or_bisect(const SquareSystem<N>& sys, const Box<N>& x, const IMatrix<N>& jac, const Box<N>& limit,
-                      NewtonOperator op, double precision, std::vector<Box<N>>& children,
-                      std::vector<UndecidedBox<N>>& undecided, SearchStats& stats, Certify certify) {
+                      NewtonOperator op, double limit_width, std::vector<Box<N>>& children, SearchStats& stats,
+                      Certify certify, AtLimit at_limit) {
   ++stats.newton_calls;
   const NewtonResult<N> nr = newton_step<N>(sys, x, jac, op);
   switch (nr.verdict) {
@@ -48,9 +50,8 @@ void newton_or_bisect(const SquareSystem<N>& sys, const Box<N>& x, const IMatrix
       return;
     }
   }
-  if (max_width<N>(y) < precision) {
-    ++stats.indeterminate;
-    undecided.push_back({y, Undecided::AtPrecision});
+  if (max_width<N>(y) < limit_width) {
+    at_limit(y);
     return;
   }
   ++stats.bisections;

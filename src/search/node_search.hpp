@@ -29,7 +29,11 @@ class NodeProblem {
   NodeProblem(const BallSystem& ball, const MapReadings& map, const SingularCover& cover,
               const JointDomain& domain, const SearchSettings& settings);
 
-  void process(const Box<4>& x, std::vector<Box<4>>& children, SearchStats& stats);
+  void process(const Box<4>& x, std::vector<Box<4>>& children, SearchStats& stats) {
+    step(x, children, stats, false);
+  }
+  /// One box; `deep`: below the precision, down to the floor (deep_attack.hpp).
+  void step(const Box<4>& x, std::vector<Box<4>>& children, SearchStats& stats, bool deep);
 
   std::vector<BallRoot> roots;
   std::vector<UndecidedBox<4>> undecided;

@@ -4,6 +4,7 @@
 
 #include "arith/constants.hpp"
 #include "search/cusp_search.hpp"
+#include "search/deep_attack.hpp"
 #include "search/newton_branch.hpp"
 #include "search/pair_test.hpp"
 
@@ -37,7 +38,7 @@ bool pair_box_excluded(const Box<4>& x, const JointDomain& domain, const Singula
   return pair_excluded(cover, map, a, b, deviation);
 }
 
-void PairProblem::process(const Box<4>& x, std::vector<Box<4>>& children, SearchStats& stats) {
+void PairProblem::step(const Box<4>& x, std::vector<Box<4>>& children, SearchStats& stats, bool deep) {
   if (pair_box_excluded(x, domain_, cover_, map_)) {
     ++stats.excluded;
     return;
@@ -49,8 +50,10 @@ void PairProblem::process(const Box<4>& x, std::vector<Box<4>>& children, Search
     ++stats.excluded;
     return;
   }
-  newton_or_bisect<4>(sys_, x, jac, limit_, settings_.newton, settings_.node_precision, children, undecided, stats,
-                      [&](const Box<4>& u) { certify(u, stats); });
+  const double precision = settings_.node_precision, floor = settings_.floor_below(precision);
+  newton_or_bisect<4>(sys_, x, jac, limit_, settings_.newton, deep ? floor : precision, children, stats,
+                      [&](const Box<4>& u) { certify(u, stats); },
+                      [&](const Box<4>& y) { at_limit(*this, y, stats, deep, precision, floor); });
 }
 
 void PairProblem::certify(const Box<4>& unique, SearchStats& stats) {

@@ -35,7 +35,9 @@ struct NodeRecord {
 };
 
 enum class Undecided : int {
-  AtPrecision = 0,   // box reached the precision without a conclusion
+  AtPrecision = 0,   // narrower than the precision without a conclusion, and the attack
+                     // below it gave up: the undecided part grew as it was cut, or passed
+                     // its budget (deep_attack.hpp; the continuation searches: Bifurcation)
   Degenerate = 1,    // a root was certified but its nature (cusp? node?) is undecided
   Boundary = 2,      // a certified root on the border of J or of a band
   Bifurcation = 3,   // for some parameter of the box a root may be singular or on the
@@ -43,6 +45,8 @@ enum class Undecided : int {
   InternalMotion = 4,  // a root on or near an internal-motion line that is not proved to
                        // lie on it, or a band around a possible line that was set aside
                        // unsearched (internal_motion.hpp)
+  AtFloor = 5,       // reached the floor ([search] floor) without a conclusion: a root the
+                     // arithmetic cannot isolate (singular, or roots closer than the floor)
 };
 
 template <int N>

@@ -13,8 +13,10 @@ struct CollisionSpec;
 struct SearchSettings {
   Interval theta2{-3.1415, 3.1415};  // the joint box J
   Interval theta3{-3.1415, 3.1415};
-  double cusp_precision = 1e-4;   // boxes narrower than this are left indeterminate
-  double node_precision = 2.5e-10;
+  double cusp_precision = 1e-4;   // boxes narrower than this may be left undecided: they
+  double node_precision = 2.5e-10;  // are attacked alone down to the floor (deep_attack.hpp)
+  double floor = 1e-12;           // below this (or a search's precision, if smaller) no box
+                                  // is cut further
   double band_width = 0.0;        // width of each internal-motion band; 0: cusp_precision
   NewtonOperator newton = NewtonOperator::HansenSengupta;
   int cusp_split = 4;             // work items per axis of each cusp domain box
@@ -28,6 +30,8 @@ struct SearchSettings {
   std::shared_ptr<const CollisionSpec> collision;  // set: also pave joint space for collisions
 
   double band() const { return band_width > 0.0 ? band_width : cusp_precision; }
+  /// The floor of a search of this precision.
+  double floor_below(double precision) const { return floor < precision ? floor : precision; }
 };
 
 }  // namespace thom

@@ -20,8 +20,9 @@ namespace {
 
 // Case e of the paper (4 cusps, 2 nodes): about 0.1 s.
 const std::string kCaseE = "[manipulator]\nd2 = 1\nd3 = 1.5\nd4 = 0.7\nr2 = 0.5\n[search]\n";
-// Cusps only, coarse: many boxes left undecided at the precision.
-const std::string kCoarse = kCaseE + "nodes = no\ncusp_precision = 0.05\n";
+// Cusps only, coarse, no attack below the precision (floor = precision): many boxes left
+// undecided at the precision.
+const std::string kCoarse = kCaseE + "nodes = no\ncusp_precision = 0.1\nfloor = 0.1\n";
 // A sweep across a cusp-count change, refined once (the rank test's, smaller).
 const std::string kSweep =
     "[manipulator]\nd2 = 1\nd4 = 0.35\nr2 = 0.5\n"
@@ -162,6 +163,26 @@ TEST(JobStateMerge, QueuedItemsOfOneSearchTravelAsOne) {
 
 TEST(JobStateSplit, DonationsEverywhereChangeNoResult) {
   drive::expect_same_results(drive::finished(config(kCaseE)), drive::finished(config(kCaseE), {.donate = true}));
+}
+
+// Hard robot 1 of issue 11 (a cusp with smallest singular value 4.5e-5), cusps only: its
+// cusps are decided only by the attack below the precision (deep_attack.hpp), which runs
+// inside a box however the work is cut.
+const std::string kHard =
+    "[manipulator]\nd2 = 1\nd3 = 0.5755\nd4 = 0.7599\nr2 = 0.0001\nr3 = -0.5518\n[search]\nnodes = no\n"
+    "theta2 = [-3.14159265358979324, 3.14159265358979324]\n"
+    "theta3 = [-3.14159265358979324, 3.14159265358979324]\n";
+
+TEST(JobStateSplit, TheAttackBelowThePrecisionGivesTheSameResultsWhereverTheWorkIsCut) {
+  const RunRecord whole = drive::finished(config(kHard, budget(0)));
+  const CaseReport& r = whole.cells[0].report;
+  EXPECT_TRUE(r.cusps_proved());
+  EXPECT_EQ(r.cusps.size(), 2u);
+  // Without the attack (floor = precision) the same search leaves boxes undecided.
+  const RunRecord shallow = drive::finished(config(kHard, "floor = 1e-4\n"));
+  EXPECT_FALSE(shallow.cells[0].report.cusp_undecided.empty());
+  drive::expect_same_results(whole, drive::finished(config(kHard, budget(20)), {.reverse = true, .donate = true}));
+  drive::expect_same_results(whole, drive::finished(config(kHard, budget(300)), {.donate = true}));
 }
 
 TEST(JobStateOrder, UndecidedBoxesInCanonicalOrderWhateverTheOrderOfCompletion) {

@@ -42,7 +42,7 @@ INTERVALS = ["[0, 1]", "[1, 0]", "[-1, 1]", "[ ]", "[]", "[1]", "[1,2,3]", "[-1e
              "[0.5, 3] / 40000", "[-0.1, 0.1]", "[3, 3.2]"]
 WORDS = ["yes", "no", "YES", "true", "krawczyk", "hansen-sengupta", "#", ";", "=", "[search]", "\0",
          "\x1b[31m", "caf\u00e9", "\xff", "\t", "\r", "/dev/null", "../x.h5", "\u202e"]
-KEYS = ["d2", "d3", "d4", "r2", "r3", "beta2", "beta3", "theta2", "theta3", "cusp_precision", "node_precision",
+KEYS = ["d2", "d3", "d4", "r2", "r3", "beta2", "beta3", "theta2", "theta3", "cusp_precision", "node_precision", "floor",
         "band_width", "newton", "cusps", "nodes", "singular_set_precision", "file", "flush_seconds",
         "checkpoint_seconds", "refine_depth", "verify", "D2", "d5", "precision", "Cusps", "", " ", "d2 d3"]
 SECTIONS = ["[manipulator]", "[search]", "[output]", "[sweep]", "[Search]", "[collision]", "[", "[]",

@@ -104,6 +104,7 @@ RunRecord interrupted_sweep_record() {
     JobConfig c = config(kCaseE);
     c.search.cusp_precision = 0.05;
     c.search.node_precision = 0.1;
+    c.search.floor = 0.1;  // no attack below the precisions: undecided boxes stay
     CellState cell;
     cell.params = c.manipulator;
     const CaseAnalysis an(c.manipulator, c.search);

@@ -311,6 +311,24 @@ TEST(JobConfigError, BadItemBudget) {
   expect_error(kManipulator + "[sweep]\nitem_budget = 2\n", 7, "item_budget", "it belongs in [search]");
 }
 
+TEST(JobConfig, Floor) {
+  EXPECT_EQ(parse(kManipulator).search.floor, 1e-12);
+  EXPECT_EQ(parse(kManipulator + "[search]\nfloor = 1e-9\n").search.floor, 1e-9);
+  EXPECT_EQ(parse(kManipulator + "[search]\nfloor = 1e-15\n").search.floor, 1e-15);
+  // No finer than a precision: no attack below that precision.
+  const thom::SearchSettings s = parse(kManipulator + "[search]\nfloor = 1e-3\n").search;
+  EXPECT_EQ(s.floor_below(s.cusp_precision), s.cusp_precision);
+  EXPECT_EQ(s.floor_below(s.node_precision), s.node_precision);
+}
+
+TEST(JobConfigError, BadFloor) {
+  for (const std::string v : {"0", "-1e-12", "x", "[1e-12, 1e-11]"})
+    expect_error(kManipulator + "[search]\nfloor = " + v + "\n", 7, "floor", "");
+  expect_error(kManipulator + "[search]\nfloor = 1e-16\n", 7, "floor", "at least 1e-15");
+  expect_error(kManipulator + "[search]\nfloor = 1e-400\n", 7, "floor", "");
+  expect_error(kManipulator + "[output]\nfloor = 1e-12\n", 7, "floor", "it belongs in [search]");
+}
+
 TEST(JobConfigError, LineWithoutEquals) {
   expect_error("[manipulator]\nd2 1\n", 2, "d2 1", "expected 'key = value'");
 }

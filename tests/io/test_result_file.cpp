@@ -422,11 +422,11 @@ TEST_F(ResultFile, RefusesEditedFiles) {
   expect_refused(status, "modified after thom wrote it");
   edit_file(numbers, [&](hid_t f) {
     const hid_t d = H5Dopen2(f, "/checkpoint/boxes", H5P_DEFAULT);
-    std::vector<double> v(8 * 1000);
+    std::vector<double> v;
     const hid_t space = H5Dget_space(d);
     hsize_t dims[3] = {};
     H5Sget_simple_extent_dims(space, dims, nullptr);
-    v.resize(dims[0] * 8);
+    v.resize(dims[0] * dims[1] * dims[2]);  // [B, kFlatDims, 2]
     H5Dread(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data());
     v[0] += 0.125;
     H5Dwrite(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data());

@@ -15,3 +15,6 @@ thom_add_gtest(test_solver_singular_set SOURCES test_singular_set.cpp LIBS thom_
 # Random robots (tests/random) against the oracle's census: counts and enclosures.
 thom_add_gtest(test_solver_random_robots SOURCES test_random_robots.cpp LIBS thom_solver_checks)
 target_include_directories(test_solver_random_robots PRIVATE ${PROJECT_SOURCE_DIR}/tests/random)
+# Hard robots of issue 11 (tiny singular values, near-degenerate designs): proved with
+# the default precisions, against the oracle's census.
+thom_add_gtest(test_solver_hard_robots SOURCES test_hard_robots.cpp LIBS thom_solver_checks)
