@@ -57,9 +57,9 @@ CaseAnalysis::CaseAnalysis(const Parameters& params, const SearchSettings& setti
     return;
   swept_ = interval_parameters(params);
   if (!swept_) return;
-  Parameters centre = params;
-  for (const int q : *swept_)
-    if (q >= 0) centre[q] = Interval(mid(params[q]));
+  Parameters centre = params;  // every wide parameter at its midpoint, swept or not
+  for (int q = 0; q < static_cast<int>(Parameters::kNames.size()); ++q)
+    if (wide_parameter(params[q])) centre[q] = Interval(mid(params[q]));
   centre_ = std::make_unique<CaseSystems>(centre, settings.search_nodes ? settings.cover_depth : 0);
   centre_settings_ = settings;  // the centre is a point: the attack is on
   centre_settings_.cusp_precision = std::min(settings.cusp_precision, kCentrePrecision);

@@ -53,8 +53,9 @@ class CaseAnalysis {
   const CollisionAnalysis* collision() const { return collision_.get(); }
 
   /// Counts of this parameter box by continuation (regularity_search.hpp for cusps,
-  /// node_regularity.hpp for nodes): when the box has one or two wide parameters, no
-  /// band set aside for internal motion, J is the whole torus and cusps are asked for.
+  /// node_regularity.hpp for nodes): when the box has wide parameters (at most two of
+  /// them coordinates of the continuation boxes: interval_parameters), no band set
+  /// aside for internal motion, J is the whole torus and cusps are asked for.
   /// The point searches then run on the centre manipulator, and the continuation items
   /// prove that its counts hold for the whole box.
   bool by_continuation() const { return swept_.has_value(); }
@@ -65,7 +66,7 @@ class CaseAnalysis {
   const CaseSystems& search_systems() const { return centre_ ? *centre_ : *box_; }
   const SearchSettings& search_settings() const { return centre_ ? centre_settings_ : settings_; }
   static constexpr double kCentrePrecision = 1e-4;
-  /// The wide parameters (by continuation only).
+  /// The wide parameters swept as coordinates (by continuation only).
   const std::array<int, 2>& swept() const { return *swept_; }
 
   /// The cusp items first (they are fast, and node results are resolved against them).

@@ -1,6 +1,7 @@
 // What the continuation searches (regularity_search.hpp, node_regularity.hpp) share.
 // Their boxes are (x, q): x the N variables of a square system, q the one or two wide
-// parameters of the cell (q2 = [0, 0] with one). A box that no test settles is
+// parameters of the cell swept as coordinates (q2 = [0, 0] with one; any other wide
+// parameter stays an interval coefficient). A box that no test settles is
 // contracted by interval Newton over its parameter sub-box (no root for any of its
 // parameters outside N(x)), or bisected — parameters weighted against the variables —
 // and reported at the precision: there, for some parameter, a root may be singular and

@@ -42,14 +42,15 @@ bool covers_circle(const Interval& theta) {
 }
 
 std::optional<std::array<int, 2>> interval_parameters(const Parameters& p) {
+  auto relative = [&](int i) { return width(p[i]) / std::max(1.0, mag(p[i])); };
   std::array<int, 2> q{-1, -1};
-  int n = 0;
   for (int i = 0; i < static_cast<int>(Parameters::kNames.size()); ++i) {
     if (!wide_parameter(p[i])) continue;
-    if (n == 2) return std::nullopt;
-    q[n++] = i;
+    if (q[0] < 0 || relative(i) > relative(q[0])) q[1] = q[0], q[0] = i;
+    else if (q[1] < 0 || relative(i) > relative(q[1])) q[1] = i;
   }
-  if (n == 0) return std::nullopt;
+  if (q[0] < 0) return std::nullopt;
+  if (q[1] >= 0 && q[1] < q[0]) std::swap(q[0], q[1]);  // in index order, as before
   return q;
 }
 

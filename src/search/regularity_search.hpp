@@ -40,8 +40,11 @@ bool covers_circle(const Interval& theta);
 constexpr double kThinParameter = 1e-9;
 bool wide_parameter(const Interval& x);
 
-/// The parameters of a box wider than kThinParameter, when there are one or two of them
-/// (q2 = −1 when one); nothing for a (nearly) point box or for more than two.
+/// The parameters of a box wider than kThinParameter that become coordinates of the
+/// continuation boxes: one or two of them (q2 = −1 when one), the two widest (relative;
+/// ties by index) when there are more — the others stay interval coefficients, which
+/// the continuation argument allows (every box is settled for all of its parameters).
+/// Nothing for a (nearly) point box.
 std::optional<std::array<int, 2>> interval_parameters(const Parameters& p);
 
 class RegularityProblem {
