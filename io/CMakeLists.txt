@@ -27,6 +27,7 @@ add_library(thom_io STATIC
   result_layout.cpp
   collision_layout.cpp
   result_writer.cpp
+  boundary_witness.cpp
   result_reader.cpp
   check_writable.cpp
   output_guard.cpp

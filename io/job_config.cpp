@@ -50,7 +50,7 @@ std::string home_of(const std::string& key) {
   if (parameter_index(key) >= 0) return "manipulator";
   if (listed(kSearchKeys, key)) return "search";
   if (listed(kOutputKeys, key)) return "output";
-  if (key == "refine_depth" || key == "verify") return "sweep";
+  if (key == "refine_depth" || key == "verify" || key == "witnesses") return "sweep";
   return "";
 }
 
@@ -133,6 +133,12 @@ void read_sweep(JobConfig& c, const ConfigSite& at, const std::string& v) {
     c.verify = read_integer(at, v, 0);
     if (c.verify > kMaxVerify)
       at.fail("at most " + std::to_string(kMaxVerify) + " designs per proved cell, got " + excerpt(v));
+    return;
+  }
+  if (at.key == "witnesses") {
+    c.witnesses = read_integer(at, v, 0);
+    if (c.witnesses > kMaxVerify)
+      at.fail("at most " + std::to_string(kMaxVerify) + " designs per boundary leaf, got " + excerpt(v));
     return;
   }
   const int p = parameter_index(at.key);

@@ -29,6 +29,7 @@ struct JobConfig {
   double checkpoint_seconds = 60.0;     // outstanding work saved at least this often
   SweepSpec sweep;
   int verify = 0;  // [sweep] verify: point designs solved in every proved sweep cell
+  int witnesses = 0;  // [sweep] witnesses: point designs solved in every boundary leaf
   std::optional<DhConfig> dh;  // [dh]: the robot as a DH table; `manipulator` is its conversion
 };
 

@@ -99,11 +99,12 @@ template struct UndecidedKind<4>;
 // ---- internal motion
 
 void InternalMotionColumns::add(const Interval& theta2, const Interval& band, const Interval& line_theta3,
-                                bool band_set_aside, std::int32_t in_cell) {
+                                bool band_set_aside, bool line_proved, std::int32_t in_cell) {
   put(joint, theta2);
   put(joint, band);
   put(line, line_theta3);
   put_value(set_aside, band_set_aside ? 1 : 0);
+  put_value(proved, line_proved ? 1 : 0);
   put_value(cell, in_cell);
 }
 Interval InternalMotionColumns::band_at(std::size_t i) const { return interval_at(joint.row(i) + 2); }
@@ -158,7 +159,7 @@ CellState CellColumns::at(std::size_t i) const {
   c.report.nodes_searched = searched.row(i)[1] != 0;
   c.report.nodes_at_centre = searched.row(i)[1] == 2;
   const int r = role.values[i];
-  if (r < 0 || r > 1) throw h5::LayoutError("'/cells/role' holds an unknown role " + std::to_string(r));
+  if (r < 0 || r > 2) throw h5::LayoutError("'/cells/role' holds an unknown role " + std::to_string(r));
   c.role = static_cast<CellRole>(r);
   c.verifies = verifies.values[i];
   c.sample = sample.values[i];
@@ -187,7 +188,7 @@ void SweepColumns::add(const CellState& c) {
   put_value(nodes, c.complete && c.report.nodes_searched ? static_cast<std::int32_t>(c.report.nodes.size()) : -1);
   put_value(parent, c.parent);
   put_value(depth, c.depth);
-  put_value(internal_motion, c.internal_motion.lines.empty() ? 0 : 1);
+  put_value(internal_motion, c.internal_motion.lines.empty() ? 0 : c.internal_motion.everywhere() ? 1 : 2);
   put_value(cusp_proof, c.report.cusps_at_centre ? 1 : 0);
   put_value(status, static_cast<int>(c.status));
 }
@@ -202,9 +203,12 @@ void VerifyColumns::add(const VerifyRecord& v) {
   put_value(cusps, v.cusps);
   put_value(nodes, v.nodes);
   put_value(verdict, static_cast<int>(v.verdict));
+  put_value(internal_motion, v.internal_motion);
 }
-VerifyRecord VerifyColumns::at(std::size_t i) const {
+VerifyRecord VerifyColumns::at(std::size_t i, CellRole role) const {
   VerifyRecord v;
+  v.role = role;
+  v.internal_motion = internal_motion.values[i] != 0 ? 1 : 0;
   for (int p = 0; p < 7; ++p) v.design[p] = interval_at(params.row(i) + 2 * p);
   v.seconds = seconds.values[i];
   v.cell = cell.values[i];
@@ -215,6 +219,15 @@ VerifyRecord VerifyColumns::at(std::size_t i) const {
   if (d < 0 || d > 2) throw h5::LayoutError("'/verify/verdict' holds an unknown verdict " + std::to_string(d));
   v.verdict = static_cast<Verdict>(d);
   return v;
+}
+
+void BoundaryColumns::add(const BoundaryRecord& b) {
+  put_value(cell, b.cell);
+  put_value(first, b.first);
+  put_value(second, b.second);
+  put_value(proved, b.proved);
+  put_value(drawn, b.drawn);
+  put_value(verdict, static_cast<int>(b.verdict));
 }
 
 // ---- balance

@@ -12,6 +12,7 @@
 
 #include "io/h5_table.hpp"
 #include "io/parameter_index.hpp"
+#include "io/boundary_witness.hpp"
 #include "io/run_record.hpp"
 
 namespace thom {
@@ -25,7 +26,7 @@ inline constexpr const char* kCuspProofMeaning =
 inline constexpr const char* kBallCoordinates = "m2,m3,r,phi";
 inline constexpr const char* kPairCoordinates = "theta2_a,theta3_a,theta2_b,theta3_b";
 inline constexpr const char* kProofMeaning = "0 ball system, 1 pair system (3)";
-inline constexpr const char* kRoleMeaning = "0 sweep cell (or the single case), 1 verification design";
+inline constexpr const char* kRoleMeaning = "0 sweep cell (or the single case), 1 verification design, 2 boundary witness";
 inline constexpr const char* kVerdictMeaning = "0 agrees, 1 disagrees, 2 inconclusive";
 inline constexpr const char* kStatsColumns = "boxes,newton_calls,bisections,excluded,solutions,indeterminate";
 inline constexpr const char* kSetAsideMeaning =
@@ -177,18 +178,19 @@ struct UndecidedColumns {
 /// Internal-motion bands and their lines (/internal_motion).
 struct InternalMotionColumns : Columns<InternalMotionColumns> {
   Table<double> joint{{2, 2}}, line{{2}};
-  Table<std::int8_t> set_aside;
+  Table<std::int8_t> set_aside, proved;
   Table<std::int32_t> cell;
   template <class S, class V>
   static void visit(S& s, V&& v) {
     v("/joint", s.joint), v("/line", s.line);
     v("/set_aside", s.set_aside, {{"meaning", kSetAsideMeaning}});
+    v("/proved", s.proved, {{"meaning", "1: every robot of the cell has a line in this enclosure; 0: some may"}});
     v("/cell", s.cell);
   }
 
   /// The band spans `theta2` (all of J) and the band's θ3-interval.
   void add(const Interval& theta2, const Interval& band, const Interval& line_theta3, bool band_set_aside,
-           std::int32_t in_cell);
+           bool line_proved, std::int32_t in_cell);
   Interval band_at(std::size_t i) const;
   Interval line_at(std::size_t i) const;
 };
@@ -260,21 +262,36 @@ struct SweepColumns : Columns<SweepColumns> {
 };
 
 /// Finished verification designs (/verify), one row per design.
+/// The same columns for the boundary witnesses (/witness), whose verdict says only
+/// whether the design was fully proved.
 struct VerifyColumns : Columns<VerifyColumns> {
   Table<double> params{{7, 2}}, seconds;
   Table<std::int32_t> cell, sample, cusps, nodes;
-  Table<std::int8_t> verdict;
+  Table<std::int8_t> verdict, internal_motion;
   template <class S, class V>
   static void visit(S& s, V&& v) {
     v("/params", s.params, {{"names", kParameterNames}});
     v("/seconds", s.seconds), v("/cell", s.cell), v("/sample", s.sample), v("/cusps", s.cusps);
     v("/nodes", s.nodes);
     v("/verdict", s.verdict, {{"meaning", kVerdictMeaning}});
+    v("/internal_motion", s.internal_motion, {{"meaning", "0 none, 1 the design has internal-motion lines"}});
   }
 
   void add(const VerifyRecord& v);
   /// Throws h5::LayoutError for an unknown verdict.
-  VerifyRecord at(std::size_t i) const;
+  VerifyRecord at(std::size_t i, CellRole role) const;
+};
+
+/// Boundary leaves and their certificates (/boundary), one row per leaf with witnesses.
+struct BoundaryColumns : Columns<BoundaryColumns> {
+  Table<std::int32_t> cell, first, second, proved, drawn;
+  Table<std::int8_t> verdict;
+  template <class S, class V>
+  static void visit(S& s, V&& v) {
+    v("/cell", s.cell), v("/first", s.first), v("/second", s.second), v("/proved", s.proved), v("/drawn", s.drawn);
+    v("/verdict", s.verdict, {{"meaning", kBoundaryVerdictMeaning}});
+  }
+  void add(const BoundaryRecord& b);
 };
 
 /// Per-rank load balance (/balance); the counters of the donations are attributes of

@@ -91,8 +91,10 @@ class Reader {
         continue;
       }
       const CellState& v = sweep_cell(c.verifies, "/cells/verifies");
-      if (!v.complete || v.status != CellStatus::Proved)
-        throw h5::LayoutError("'/cells/verifies': cell " + std::to_string(c.verifies) + " is not proved");
+      const CellStatus needed = c.role == CellRole::Witness ? CellStatus::Boundary : CellStatus::Proved;
+      if (!v.complete || v.status != needed)
+        throw h5::LayoutError("'/cells/verifies': cell " + std::to_string(c.verifies) +
+                              (c.role == CellRole::Witness ? " is no boundary leaf" : " is not proved"));
     }
   }
 
@@ -100,8 +102,16 @@ class Reader {
     VerifyColumns verify;
     verify.read(f_, "/verify");
     for (std::size_t i = 0; i < verify.size(); ++i) {
-      run_.verified.push_back(verify.at(i));
+      run_.verified.push_back(verify.at(i, CellRole::Verification));
       sweep_cell(run_.verified.back().cell, "/verify/cell");
+    }
+    VerifyColumns witness;
+    witness.read(f_, "/witness");
+    for (std::size_t i = 0; i < witness.size(); ++i) {
+      run_.verified.push_back(witness.at(i, CellRole::Witness));
+      const CellState& c = sweep_cell(run_.verified.back().cell, "/witness/cell");
+      if (c.status != CellStatus::Boundary)
+        throw h5::LayoutError("'/witness/cell': cell " + std::to_string(run_.verified.back().cell) + " is no boundary leaf");
     }
   }
 
@@ -123,6 +133,7 @@ class Reader {
       im.lines.push_back(motion.line_at(i));
       im.bands.push_back(motion.band_at(i));
       im.set_aside = im.set_aside || motion.set_aside.values[i] != 0;
+      im.proved.push_back(motion.proved.values[i] != 0 ? 1 : 0);
     }
     SingularSetColumns singular;
     singular.read(f_, "/singular_set");

@@ -62,7 +62,7 @@ void check_cells(const RunRecord& run) {
     if (c.parent < -1 || c.parent >= n) throw h5::WriteError("the parent of cell " + std::to_string(i) + " is not a cell");
     if (c.internal_motion.lines.size() != c.internal_motion.bands.size())
       throw h5::WriteError("cell " + std::to_string(i) + " has internal-motion lines without bands");
-    const bool verification = c.role == CellRole::Verification;
+    const bool verification = c.role != CellRole::Sweep;  // a verification design or a witness
     if (verification != (static_cast<std::int64_t>(i) >= sweep_cells))
       throw h5::WriteError("verification cell " + std::to_string(i) + " does not come after every sweep cell");
     if (verification && (c.verifies < 0 || c.verifies >= sweep_cells))
@@ -178,7 +178,7 @@ void write_results(hid_t f, const RunRecord& run, const ConfigFacts& facts) {
     if (c.role != CellRole::Sweep) continue;  // only /cells and the checkpoint hold it
     const InternalMotion& im = c.internal_motion;
     for (std::size_t k = 0; k < im.bands.size(); ++k)
-      motion.add(facts.theta2, im.bands[k], im.lines[k], im.set_aside, cell);
+      motion.add(facts.theta2, im.bands[k], im.lines[k], im.set_aside, k < im.proved.size() && im.proved[k], cell);
     const std::vector<Box<2>> image = images(c);
     for (std::size_t k = 0; k < c.singular_set.size(); ++k) singular.add(c.singular_set[k], image[k], cell);
     if (!c.complete) continue;  // only resolved answers are results
@@ -198,9 +198,13 @@ void write_results(hid_t f, const RunRecord& run, const ConfigFacts& facts) {
       if (c.role == CellRole::Sweep) sweep.add(c);
     sweep.write(f, "/sweep");
   }
-  VerifyColumns verify;
-  for (const VerifyRecord& v : run.verified) verify.add(v);
+  VerifyColumns verify, witness;
+  for (const VerifyRecord& v : run.verified) (v.role == CellRole::Witness ? witness : verify).add(v);
   verify.write(f, "/verify");
+  witness.write(f, "/witness");
+  BoundaryColumns boundary;
+  for (const BoundaryRecord& b : certify_boundaries(run)) boundary.add(b);
+  boundary.write(f, "/boundary");
 }
 
 void write_checkpoint(hid_t f, const RunRecord& run) {

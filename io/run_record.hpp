@@ -28,6 +28,7 @@ enum class CellStatus : std::int8_t {
 enum class CellRole : std::int8_t {
   Sweep = 0,         // the single case, or a cell of the sweep grid or its refinement
   Verification = 1,  // a design checking the counts of the proved cell `verifies`
+  Witness = 2,       // a design solved inside the boundary leaf `verifies` ([sweep] witnesses)
 };
 
 /// A verification design against its cell (/verify/verdict).
@@ -55,14 +56,16 @@ struct CellState {
   CollisionReport collision;               // the collision analysis, when asked for (complete)
 };
 
-/// A finished verification design (/verify).
+/// A finished verification design (/verify) or boundary witness (/witness).
 struct VerifyRecord {
+  CellRole role = CellRole::Verification;  // Verification or Witness
   Parameters design;          // the swept parameters single doubles, the others as in the cell
-  std::int32_t cell = -1;     // index of the proved sweep cell
+  std::int32_t cell = -1;     // index of the proved sweep cell (witness: of the boundary leaf)
   std::int32_t sample = 0;    // index of the design among the cell's
   std::int32_t cusps = -1;    // the design's counts; -1: that search did not run
   std::int32_t nodes = -1;
-  Verdict verdict = Verdict::Inconclusive;
+  Verdict verdict = Verdict::Inconclusive;  // witness: Agrees when fully proved
+  std::int8_t internal_motion = 0;  // the design's: 0 none, 1 lines (as /sweep/internal_motion)
   double seconds = 0.0;
 };
 
@@ -91,7 +94,7 @@ struct RunRecord {
   std::vector<std::string> sweep_parameters;  // names of the swept parameters
   std::vector<CellState> cells;  // one for a single case; verification cells not finished
                                  // come last, after every sweep cell
-  std::vector<VerifyRecord> verified;  // finished verification designs
+  std::vector<VerifyRecord> verified;  // finished verification designs and boundary witnesses
   Balance balance;
   // The checkpoint: every item handed out or queued and not completed.
   std::uint64_t next_item_id = 0;
@@ -109,6 +112,7 @@ inline VerifyTally tally_verification(const RunRecord& run) {
   VerifyTally t;
   std::set<std::int32_t> cells;
   for (const VerifyRecord& v : run.verified) {
+    if (v.role != CellRole::Verification) continue;
     ++t.checked;
     cells.insert(v.cell);
     if (v.verdict == Verdict::Disagrees) ++t.disagreements;

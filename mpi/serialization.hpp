@@ -22,8 +22,8 @@ namespace thom::serialization_check {
 static_assert(sizeof(void*) != 8 || sizeof(ItemResult) == 240, "ItemResult changed: update mpi/serialization.hpp");
 static_assert(sizeof(void*) != 8 || sizeof(CaseReport) == 248, "CaseReport changed: update mpi/serialization.hpp");
 static_assert(sizeof(void*) != 8 || sizeof(NodeRecord) == 176, "NodeRecord changed: update mpi/serialization.hpp");
-static_assert(sizeof(void*) != 8 || sizeof(InternalMotion) == 56, "InternalMotion changed: update mpi/serialization.hpp");
-static_assert(sizeof(void*) != 8 || sizeof(CellOutcome) == 680, "CellOutcome changed: update mpi/serialization.hpp");
+static_assert(sizeof(void*) != 8 || sizeof(InternalMotion) == 80, "InternalMotion changed: update mpi/serialization.hpp");
+static_assert(sizeof(void*) != 8 || sizeof(CellOutcome) == 704, "CellOutcome changed: update mpi/serialization.hpp");
 }  // namespace thom::serialization_check
 
 namespace boost::serialization {
@@ -117,7 +117,7 @@ void serialize(Ar& ar, thom::CaseReport& r, unsigned) {
 
 template <class Ar>
 void serialize(Ar& ar, thom::InternalMotion& m, unsigned) {
-  ar & m.lines & m.bands & m.set_aside;
+  ar & m.lines & m.bands & m.set_aside & m.proved;
 }
 
 template <class Ar>

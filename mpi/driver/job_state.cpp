@@ -261,10 +261,13 @@ void JobState::conclude_cell(int cell, CellResolution resolution, std::optional<
   s.collected = CaseCollector();  // the report holds what is kept
   s.collision_collected = CollisionCollector();
   cells_[cell].analysis.reset();
-  if (s.role == CellRole::Verification) return conclude_verification(cell);
   s.internal_motion = std::move(resolution.internal_motion);
+  if (s.role != CellRole::Sweep) return conclude_verification(cell);
   s.singular_set = std::move(resolution.singular_set);
-  if (fully_proved(s.report)) {
+  // A sweep cell whose robots may have internal motion, but not all of them provably,
+  // may straddle its onset: its class is not one, whatever its counts (a boundary).
+  const bool straddles = config_.sweep.active() && !s.internal_motion.lines.empty() && !s.internal_motion.everywhere();
+  if (fully_proved(s.report) && !straddles) {
     s.status = CellStatus::Proved;
     if (config_.sweep.active()) add_verification_cells(cell);
   } else if (config_.sweep.active() && s.depth < config_.sweep.refine_depth) {
@@ -279,6 +282,19 @@ void JobState::conclude_cell(int cell, CellResolution resolution, std::optional<
       for (std::size_t c = first; c < cells_.size(); ++c) queue_items(static_cast<int>(c));
   } else {
     s.status = CellStatus::Boundary;
+    if (config_.sweep.active() && s.role == CellRole::Sweep) add_witness_cells(cell);
+  }
+}
+
+void JobState::add_witness_cells(int cell) {
+  const Parameters params = cells_[cell].state.params;  // add_cell moves cells_
+  std::int32_t k = 0;
+  for (const Parameters& d : witness_designs(params, config_.sweep, config_.witnesses)) {
+    add_cell(d, -1, 0);
+    CellState& w = cells_.back().state;
+    w.role = CellRole::Witness;
+    w.verifies = cell;
+    w.sample = k++;
   }
 }
 
@@ -299,13 +315,16 @@ void JobState::conclude_verification(int cell) {
   const bool proved = fully_proved(s.report);
   s.status = proved ? CellStatus::Proved : CellStatus::Boundary;
   VerifyRecord v;
+  v.role = s.role;
+  v.internal_motion = s.internal_motion.lines.empty() ? 0 : 1;
   v.design = s.params;
   v.cell = s.verifies;
   v.sample = s.sample;
   const SearchCounts counts = counts_of(s.report);
   v.cusps = counts.cusps;
   v.nodes = counts.nodes;
-  v.verdict = verification_verdict(counts_of(cells_.at(s.verifies).state.report), counts, proved);
+  v.verdict = s.role == CellRole::Witness ? (proved ? Verdict::Agrees : Verdict::Inconclusive)
+                                          : verification_verdict(counts_of(cells_.at(s.verifies).state.report), counts, proved);
   v.seconds = s.seconds;
   verified_.push_back(v);
 }
@@ -350,7 +369,7 @@ RunRecord JobState::snapshot(const std::string& status, double wall_seconds, int
   std::vector<std::int32_t> row(cells_.size(), -1);
   for (std::size_t i = 0; i < cells_.size(); ++i) {
     const CellState& s = cells_[i].state;
-    if (s.role == CellRole::Verification && s.complete) continue;
+    if (s.role != CellRole::Sweep && s.complete) continue;
     row[i] = static_cast<std::int32_t>(r.cells.size());
     r.cells.push_back(s);
   }

@@ -122,6 +122,8 @@ class JobState {
   /// The cell done: its report in; then proved, refined or a boundary. `collision`: the
   /// collision report of a single case with [solids] (never a sweep cell out whole).
   void conclude_cell(int cell, CellResolution resolution, std::optional<CollisionReport> collision = {});
+  /// [sweep] witnesses: point designs inside a boundary leaf, solved as single robots.
+  void add_witness_cells(int cell);
   /// The verification cells of a cell just proved (queued as the queue runs low).
   void add_verification_cells(int cell);
   void conclude_verification(int cell);

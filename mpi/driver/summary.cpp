@@ -5,6 +5,7 @@
 #include <string>
 #include <tuple>
 
+#include "io/boundary_witness.hpp"
 #include "io/job_config.hpp"
 #include "io/parameter_index.hpp"
 #include "mpi/driver/collision_summary.hpp"
@@ -73,7 +74,7 @@ void print_sweep(std::ostream& out, const CellState* cells, std::size_t n) {
       ++proved;
       ++classes[{c.report.cusps_searched ? static_cast<int>(c.report.cusps.size()) : -1,
                  c.report.nodes_searched ? static_cast<int>(c.report.nodes.size()) : -1,
-                 c.internal_motion.lines.empty() ? 0 : 1}];
+                 c.internal_motion.everywhere() ? 1 : 0}];
     }
   }
   out << "sweep: " << n_sweep << " cells, " << leaves << " leaves, " << proved << " proved, " << leaves - proved
@@ -126,6 +127,16 @@ void print_verification(std::ostream& out, const RunRecord& run) {
   }
 }
 
+void print_boundaries(std::ostream& out, const RunRecord& run) {
+  const std::vector<BoundaryRecord> records = certify_boundaries(run);
+  if (records.empty()) return;
+  const BoundaryTally t = tally_boundaries(records);
+  out << "boundaries: " << t.leaves << " leaves with witnesses: " << t.certified
+      << " certified (two designs inside proved with different counts), " << t.unexplained << " unexplained";
+  if (t.pending > 0) out << ", " << t.pending << " not finished";
+  out << "\n";
+}
+
 }  // namespace
 
 int exit_status(const RunRecord& run) { return tally_verification(run).disagreements > 0 ? 3 : 0; }
@@ -137,6 +148,7 @@ void print_summary(std::ostream& out, const RunRecord& run, const std::string& o
   if (run.is_sweep) {
     print_sweep(out, run.cells.data(), run.cells.size());
     print_verification(out, run);
+    print_boundaries(out, run);
   } else if (!run.cells.empty() && run.cells[0].complete)
     print_case(out, run, run.cells[0]);
   char wall[64];

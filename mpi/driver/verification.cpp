@@ -38,15 +38,14 @@ double draw(std::uint64_t& state, double l, double h) {
   return std::clamp(x, l, h);
 }
 
-}  // namespace
-
-std::vector<Parameters> verification_designs(const Parameters& cell, const SweepSpec& spec, int n) {
-  std::uint64_t state = seed_of(cell);
+std::vector<Parameters> draw_designs(const Parameters& cell, const SweepSpec& spec, int n, std::uint64_t state,
+                                     double margin) {
   std::vector<Parameters> designs;
   for (int k = 0; k < n; ++k) {
     Parameters d = cell;
     for (const SweepAxis& a : spec.axes) {
-      const double x = draw(state, lo(cell[a.parameter]), hi(cell[a.parameter]));
+      const double l = lo(cell[a.parameter]), h = hi(cell[a.parameter]), m = margin * (h - l);
+      const double x = draw(state, l + m, h - m);
       d[a.parameter] = Interval(x, x, true);
     }
     designs.push_back(d);
@@ -54,9 +53,20 @@ std::vector<Parameters> verification_designs(const Parameters& cell, const Sweep
   return designs;
 }
 
+}  // namespace
+
+std::vector<Parameters> verification_designs(const Parameters& cell, const SweepSpec& spec, int n) {
+  return draw_designs(cell, spec, n, seed_of(cell), 0.0);
+}
+
+std::vector<Parameters> witness_designs(const Parameters& cell, const SweepSpec& spec, int n) {
+  std::uint64_t mixed = seed_of(cell) ^ 0x7769'746e'6573'7365ull;  // "witnesse"
+  return draw_designs(cell, spec, n, splitmix(mixed), 0.05);
+}
+
 SearchSettings cell_settings(const JobConfig& config, CellRole role) {
   SearchSettings s = config.search;
-  if (role == CellRole::Verification) {
+  if (role != CellRole::Sweep) {
     s.band_width = config.search.band();
     s.cusp_precision = std::min(config.search.cusp_precision, kVerifyCuspPrecision);
   }

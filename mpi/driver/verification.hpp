@@ -17,8 +17,13 @@ namespace thom {
 /// seeded with the bits of the cell's bounds, so the designs depend on the cell alone
 /// (not on the rank count, the order cells finish in, or a resume).
 std::vector<Parameters> verification_designs(const Parameters& cell, const SweepSpec& spec, int n);
+/// The `n` witnesses of a boundary leaf ([sweep] witnesses): drawn as verification_designs
+/// but from another stream, and kept away from the leaf's faces (the middle 90% of each
+/// swept range), where a neighbouring leaf's class may hold.
+std::vector<Parameters> witness_designs(const Parameters& cell, const SweepSpec& spec, int n);
 
 /// The settings a cell of `role` is searched with: the job's; for a verification design
+/// or a witness
 /// the same with cusp_precision at most kVerifyCuspPrecision (a coarse cell precision is
 /// for the parameter proofs; a point search that coarse may leave boxes undecided) and
 /// the job's band width kept.

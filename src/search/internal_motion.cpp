@@ -26,6 +26,17 @@ struct AxisOffset {
   }
 };
 
+// p_x has strictly opposite signs at two values of θ3 a little outside the enclosure,
+// for every parameter of the box: each robot has a zero of p_x between them (where p_y ≡ 0,
+// a line). The enclosure holds the zeros tightly, so its own ends may not be signed.
+bool crosses_for_every_robot(const AxisOffset& p, const Interval& line) {
+  for (const double step : {1e-12, 1e-9, 1e-6, 1e-3}) {
+    const Interval a = p.at(Interval(lo(line) - step))(0), b = p.at(Interval(hi(line) + step))(0);
+    if ((hi(a) < 0.0 && lo(b) > 0.0) || (lo(a) > 0.0 && hi(b) < 0.0)) return true;
+  }
+  return false;
+}
+
 }  // namespace
 
 InternalMotion find_internal_motion(const KinematicMap& map, const Interval& theta3,
@@ -84,6 +95,7 @@ InternalMotion find_internal_motion(const KinematicMap& map, const Interval& the
   for (const Interval& line : im.lines) {
     const double half = im.set_aside ? 0.5 * std::max(band_width - width(line), 0.0) : 0.0;
     im.bands.push_back(line + symmetric(half));
+    im.proved.push_back(!capped && map.det_factors() && crosses_for_every_robot(p, line) ? 1 : 0);
   }
   return im;
 }

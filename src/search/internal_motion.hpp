@@ -9,6 +9,7 @@
 // and reported as undecided (Undecided::InternalMotion), so no count is claimed.
 #pragma once
 
+#include <cstdint>
 #include <vector>
 
 #include "model/kinematic_map.hpp"
@@ -19,6 +20,16 @@ struct InternalMotion {
   std::vector<Interval> lines;  // θ3-enclosures of the lines (for every parameter)
   std::vector<Interval> bands;  // θ3-intervals of the bands around them
   bool set_aside = false;       // the bands are left out of the searches (and reported)
+  /// Per line: 1 when it is proved that every robot of the parameter box has a line in
+  /// it (det Df factors and p_x changes sign strictly across the enclosure for every
+  /// parameter: a zero by the intermediate value theorem, and p_y ≡ 0), else 0.
+  std::vector<std::int8_t> proved;
+  /// Every robot of the box has internal motion.
+  bool everywhere() const {
+    for (const std::int8_t p : proved)
+      if (p) return true;
+    return false;
+  }
 };
 
 /// Lines with θ3 in `theta3`. When det Df factors, each band is its line; otherwise it

@@ -15,3 +15,9 @@ thom_add_gtest(test_solver_singular_set SOURCES test_singular_set.cpp LIBS thom_
 # Random robots (tests/random) against the oracle's census: counts and enclosures.
 thom_add_gtest(test_solver_random_robots SOURCES test_random_robots.cpp LIBS thom_solver_checks)
 target_include_directories(test_solver_random_robots PRIVATE ${PROJECT_SOURCE_DIR}/tests/random)
+# Chart cells run as a sweep (JobState, serially): node counts over cells and certified
+# boundaries against the oracle.
+if(TARGET thom_driver)
+  thom_add_gtest(test_solver_chart_cells SOURCES test_chart_cells.cpp LIBS thom_solver_checks thom_driver thom_io_test_support)
+  target_include_directories(test_solver_chart_cells PRIVATE ${PROJECT_SOURCE_DIR}/tests/driver)
+endif()

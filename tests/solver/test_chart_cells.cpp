@@ -1,0 +1,138 @@
+// Chart cells (issue 12) against the oracle's census (tests/reference), run as a user's
+// sweep runs them: the job's bookkeeping (JobState) over its cells, serially.
+//
+// 1. Node counts over cells: sweep cells of the (d3, d4) chart at d2 = 1, r2 = 0.5,
+//    r3 = 0 — with and without internal motion — must be proved with cusp AND node
+//    counts (continuation over the cell), and the oracle must find those counts at the
+//    cell's corners and at random designs inside it.
+// 2. Certified boundaries ([sweep] witnesses): a leaf left unproved is certified when two
+//    designs inside it are proved with different classes; the oracle must agree with
+//    each witness (counts and internal motion), so the two designs really differ.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <iostream>
+#include <random>
+#include <string>
+
+#include "census.hpp"
+#include "drive.hpp"
+#include "io/boundary_witness.hpp"
+#include "thom_oracle.hpp"
+
+namespace thom_test {
+namespace {
+
+const char* const kPi = "3.14159265358979323846264338327950288";
+
+reference::CensusOptions torus_census() {
+  reference::CensusOptions o;
+  o.joints.lo2 = o.joints.lo3 = std::string("-") + kPi;
+  o.joints.hi2 = o.joints.hi3 = kPi;
+  return o;
+}
+
+std::string exact(double v) {  // every digit of a double (the oracle parses it exactly)
+  char buf[80];
+  std::snprintf(buf, sizeof buf, "%.60g", v);
+  return buf;
+}
+
+reference::Design design(double d3, double d4) {
+  reference::Design d;
+  d.d2 = "1", d.r2 = "0.5", d.r3 = "0", d.d3 = exact(d3), d.d4 = exact(d4);
+  return d;
+}
+
+std::string sweep_text(const std::string& d3, const std::string& d4, bool nodes, int refine, int witnesses) {
+  return "[manipulator]\nd2 = 1\nr2 = 0.5\nr3 = 0\n[search]\n"
+         "theta2 = [-3.14159265358979324, 3.14159265358979324]\n"
+         "theta3 = [-3.14159265358979324, 3.14159265358979324]\ncusp_precision = 5e-3\n" +
+         std::string(nodes ? "" : "nodes = no\n") + "[sweep]\nd3 = " + d3 + "\nd4 = " + d4 +
+         "\nrefine_depth = " + std::to_string(refine) + "\nwitnesses = " + std::to_string(witnesses) + "\n";
+}
+
+struct Cell {
+  std::string name, d3, d4;  // one sweep cell: "[lo, hi] / 1"
+};
+void PrintTo(const Cell& c, std::ostream* os) { *os << c.name; }
+
+// Cells without a count change inside (the oracle's census at many designs says so):
+// 4 cusps and no node; no cusp, no node; and two internal-motion cells (every robot has
+// the lines θ3 = ±arccos(−d3/d4)): 2 cusps and 2 nodes, no cusp and 2 nodes.
+const Cell kCells[] = {
+    {"d3_2_0_2_1_d4_1_0_1_1", "[2.0, 2.1] / 1", "[1.0, 1.1] / 1"},
+    {"d3_0_6_0_7_d4_0_3_0_4", "[0.6, 0.7] / 1", "[0.3, 0.4] / 1"},
+    {"d3_1_0_1_1_d4_2_0_2_1", "[1.0, 1.1] / 1", "[2.0, 2.1] / 1"},
+    {"d3_0_3_0_4_d4_1_5_1_6", "[0.3, 0.4] / 1", "[1.5, 1.6] / 1"},
+};
+
+class ChartCell : public ::testing::TestWithParam<Cell> {};
+
+TEST_P(ChartCell, CuspAndNodeCountsAreProvedAndTheOracleFindsThemInside) {
+  const Cell& cell = GetParam();
+  const thom::JobConfig c = thom::parse_config(cell.name + ".cfg", sweep_text(cell.d3, cell.d4, true, 0, 0));
+  const thom::RunRecord run = thom::drive::finished(c);
+  ASSERT_EQ(run.cells.size(), 1u);
+  const thom::CellState& s = run.cells[0];
+  ASSERT_EQ(s.status, thom::CellStatus::Proved) << cell.name << ": " << s.report.cusp_undecided.size() << " + "
+                                                << s.report.node_undecided.size() << " + "
+                                                << s.report.pair_undecided.size() << " boxes undecided";
+  EXPECT_TRUE(s.report.cusps_at_centre && s.report.nodes_at_centre) << "counts proved for the cell, not a point";
+  const double a = thom::lo(s.params.d3), b = thom::hi(s.params.d3), u = thom::lo(s.params.d4), v = thom::hi(s.params.d4);
+  std::vector<std::pair<double, double>> points = {{a, u}, {a, v}, {b, u}, {b, v}};
+  std::seed_seq seed(cell.name.begin(), cell.name.end());
+  std::mt19937_64 rng(seed);
+  for (int i = 0; i < 4; ++i)
+    points.push_back({std::uniform_real_distribution<double>(a, b)(rng), std::uniform_real_distribution<double>(u, v)(rng)});
+  for (const auto& [d3, d4] : points) {
+    const reference::Census census = reference::take_census(design(d3, d4), torus_census());
+    ASSERT_EQ(census.unresolved_cusp_candidates + census.unresolved_node_candidates, 0) << d3 << ", " << d4;
+    EXPECT_EQ(census.cusps.size(), s.report.cusps.size()) << cell.name << " at d3 = " << d3 << ", d4 = " << d4;
+    EXPECT_EQ(census.nodes.size(), s.report.nodes.size()) << cell.name << " at d3 = " << d3 << ", d4 = " << d4;
+    EXPECT_EQ(!census.internal_motion.empty(), s.internal_motion.everywhere()) << cell.name;
+  }
+  std::cout << cell.name << ": " << s.report.cusps.size() << " cusps, " << s.report.nodes.size() << " nodes, "
+            << (s.internal_motion.everywhere() ? "internal motion" : "no internal motion") << "; oracle agrees at "
+            << points.size() << " designs" << std::endl;
+}
+
+INSTANTIATE_TEST_SUITE_P(ChartR2Half, ChartCell, ::testing::ValuesIn(kCells),
+                         [](const auto& info) { return info.param.name; });
+
+// Around the onset of internal motion (d3 = d4) and the cusp-count changes near it, cusps
+// only: every leaf is a boundary; those certified must be so for the oracle too.
+TEST(BoundaryLeaves, CertifiedBoundariesHaveTwoDesignsThatTheOracleSeparates) {
+  const thom::JobConfig c = thom::parse_config("onset.cfg", sweep_text("[0.4, 0.6] / 2", "[0.4, 0.6] / 2", false, 1, 4));
+  const thom::RunRecord run = thom::drive::finished(c);
+  const std::vector<thom::BoundaryRecord> leaves = thom::certify_boundaries(run);
+  ASSERT_FALSE(leaves.empty());
+  std::size_t certified = 0;
+  for (const thom::BoundaryRecord& b : leaves) {
+    EXPECT_EQ(run.cells[b.cell].status, thom::CellStatus::Boundary);
+    EXPECT_EQ(b.drawn, 4);
+    if (b.verdict != thom::BoundaryVerdict::Certified) continue;
+    ++certified;
+    int checked = 0;
+    std::tuple<std::size_t, bool> classes[2];
+    for (const thom::VerifyRecord& w : run.verified) {
+      if (w.role != thom::CellRole::Witness || w.cell != b.cell || (w.sample != b.first && w.sample != b.second))
+        continue;
+      const thom::CellState& leaf = run.cells[b.cell];
+      EXPECT_TRUE(thom::subset(w.design.d3, leaf.params.d3) && thom::subset(w.design.d4, leaf.params.d4));
+      const reference::Census census = reference::take_census(design(thom::lo(w.design.d3), thom::lo(w.design.d4)),
+                                                              torus_census());
+      ASSERT_EQ(census.unresolved_cusp_candidates, 0);
+      EXPECT_EQ(static_cast<std::int32_t>(census.cusps.size()), w.cusps) << "witness " << w.sample << " of cell " << w.cell;
+      EXPECT_EQ(!census.internal_motion.empty(), w.internal_motion != 0);
+      classes[checked++] = {census.cusps.size(), !census.internal_motion.empty()};
+    }
+    ASSERT_EQ(checked, 2);
+    EXPECT_NE(classes[0], classes[1]) << "cell " << b.cell << ": the oracle finds one class at both witnesses";
+  }
+  EXPECT_GT(certified, 0u);
+  std::cout << leaves.size() << " boundary leaves, " << certified << " certified" << std::endl;
+}
+
+}  // namespace
+}  // namespace thom_test
