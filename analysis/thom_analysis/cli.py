@@ -20,7 +20,9 @@ def report(path, out_dir, posture=None, theta1=None):
     written = []
     if result.is_sweep:
         written += figures.save(sweep_map.sweep_figure(result), f"{stem}_sweep_map")
-        written += sweep_map.region_table(result).write(f"{stem}_regions")
+        regions = sweep_map.region_table(result)
+        written += regions.write(f"{stem}_regions")
+        print(regions.to_markdown())
     else:
         written += figures.save(figures.case_figure(result), f"{stem}_fig2")
         analysis = collision.read(path)

@@ -177,6 +177,14 @@ def _read_sweep(path, f):
         raise ThomFileError(path, f"attribute names of /sweep/params ('{names}') does not name its {params.shape[1]} parameters")
     if not np.isin(sweep.status, (PROVED, BOUNDARY, UNDECIDED, REFINED)).all():
         raise ThomFileError(path, "dataset /sweep/status holds a value other than 0, 1, 2, 3")
+    # /boundary: the certificate of each boundary leaf with witnesses ([sweep] witnesses).
+    sweep.boundary = np.full(cells, -1, dtype=np.int8)
+    if "boundary" in f:
+        b_cell = _dataset(path, f, "/boundary/cell", ())
+        b_verdict = _dataset(path, f, "/boundary/verdict", (), rows=len(b_cell))
+        if len(b_cell) and (b_cell.min() < 0 or b_cell.max() >= cells):
+            raise ThomFileError(path, "dataset /boundary/cell refers to no row of /sweep")
+        sweep.boundary[b_cell] = b_verdict
     return sweep
 
 

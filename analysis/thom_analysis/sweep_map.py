@@ -1,7 +1,10 @@
 """Classification map of a parameter sweep: the leaf cells of the refinement tree (status
 not 'refined') over the first two swept parameters, coloured by their proved
-(cusps, nodes) pair; boundary and undecided cells hatched, internal-motion cells marked.
-One swept parameter gives a 1-D strip."""
+(cusps, nodes) pair; boundary leaves hatched (certified ones — two designs inside proved
+with different classes — apart from unexplained ones), undecided cells cross-hatched,
+cells where every robot has internal motion marked. One swept parameter gives a 1-D
+strip. The region table merges proved cells of one class that share an edge into
+regions."""
 
 import numpy as np
 from matplotlib.collections import PatchCollection
@@ -13,10 +16,44 @@ from . import notation
 from .h5file import BOUNDARY, PROVED, REFINED, UNDECIDED
 from .tables import Table
 
-GIDS = {PROVED: "sweep-cells-proved", BOUNDARY: "sweep-cells-boundary",
+CERTIFIED = "certified"  # a boundary leaf with two proved designs of different classes
+GIDS = {PROVED: "sweep-cells-proved", BOUNDARY: "sweep-cells-boundary", CERTIFIED: "sweep-cells-certified",
         UNDECIDED: "sweep-cells-undecided", "internal_motion": "sweep-internal-motion"}
-HATCH = {BOUNDARY: "////", UNDECIDED: "xx"}
-STATUS_NAME = {PROVED: "proved", BOUNDARY: "boundary", UNDECIDED: "undecided"}
+HATCH = {CERTIFIED: "////", BOUNDARY: "..", UNDECIDED: "xx"}
+STATUS_NAME = {PROVED: "proved", CERTIFIED: "certified boundary", BOUNDARY: "boundary, unexplained",
+               UNDECIDED: "undecided"}
+
+
+def kind_of(sweep, c):
+    """PROVED, CERTIFIED, BOUNDARY (unexplained or without witnesses) or UNDECIDED."""
+    status = int(sweep.status[c])
+    if status == BOUNDARY and int(sweep.boundary[c]) == 0:
+        return CERTIFIED
+    return status
+
+
+def regions(sweep, cells):
+    """Connected components of `cells` (leaves of one class): two cells touch when they
+    share an edge (or face) of positive measure."""
+    lo, hi = sweep.params[cells, :, 0], sweep.params[cells, :, 1]
+    n, dims = len(cells), sweep.params.shape[1]
+    parent = list(range(n))
+
+    def find(i):
+        while parent[i] != i:
+            parent[i] = parent[parent[i]]
+            i = parent[i]
+        return i
+    tol = 1e-12
+    for i in range(n):
+        overlap = np.minimum(hi[i], hi) - np.maximum(lo[i], lo)  # [n, dims]
+        touching = (np.abs(overlap) <= tol)
+        positive = overlap > tol
+        # adjacent: touching along exactly one axis, overlapping along the others
+        adjacent = (touching.sum(axis=1) == 1) & (positive.sum(axis=1) == dims - 1)
+        for j in np.flatnonzero(adjacent):
+            parent[find(i)] = find(int(j))
+    return len({find(i) for i in range(n)})
 
 
 def count_label(n, what):
@@ -62,8 +99,9 @@ def sweep_figure(result):
     y = sweep.params[:, 1] if not one_d else np.tile([0.0, 1.0], (len(x), 1))
     colors = class_colors(classes(sweep))
     handles = []
-    for status in (PROVED, BOUNDARY, UNDECIDED):
-        chosen = cells[sweep.status[cells] == status]
+    kinds = np.array([kind_of(sweep, c) for c in cells], dtype=object)
+    for status in (PROVED, CERTIFIED, BOUNDARY, UNDECIDED):
+        chosen = cells[kinds == status]
         rects = [Rectangle((x[c, 0], y[c, 0]), x[c, 1] - x[c, 0], y[c, 1] - y[c, 0])
                  for c in chosen]
         if status == PROVED:
@@ -75,7 +113,7 @@ def sweep_figure(result):
                                    linewidths=0.4, hatch=HATCH[status], gid=GIDS[status])
             if len(chosen):
                 handles.append(Patch(facecolor="0.92", edgecolor="0.35", hatch=HATCH[status],
-                                     label=f"{STATUS_NAME[status]}: not proved ({len(chosen)})"))
+                                     label=f"{STATUS_NAME[status]} ({len(chosen)})"))
         ax.add_collection(coll)
     proved = [(int(sweep.cusps[c]), int(sweep.nodes[c])) for c in cells
               if sweep.status[c] == PROVED]
@@ -99,29 +137,39 @@ def sweep_figure(result):
     else:
         ax.set_ylabel(notation.symbol(sweep.names[1]))
     fixed = notation.parameters_title(sweep.full_params[0], skip=sweep.names)
-    ax.set_title(f"cusps and nodes over {len(cells)} cells;  {fixed}", fontsize=11)
+    share = measure(sweep, cells[kinds == PROVED]).sum() / max(measure(sweep, cells).sum(), 1e-300)
+    ax.set_title(f"cusps and nodes over {len(cells)} cells, {100 * share:.1f}% of the {measure_name(sweep)} "
+                 f"proved;  {fixed}", fontsize=10)
     ax.legend(handles=handles, loc="upper left", bbox_to_anchor=(1.01, 1.0), fontsize=9,
               frameon=False)
     return fig
 
 
 def region_table(result):
-    """Per (cusps, nodes, internal motion) class of proved leaf cells: cells and total
-    measure; boundary and undecided cells summed on rows of their own."""
+    """Per (cusps, nodes, internal motion) class of proved leaf cells: cells, regions
+    (connected components) and measure; boundary leaves (certified, unexplained) and
+    undecided cells on rows of their own; the share of the whole measure per row."""
     sweep = result.sweep
     cells = leaves(sweep)
     size = dict(zip(cells, measure(sweep, cells)))
+    whole = float(sum(size.values())) or 1.0
     groups = {}
     for c in cells:
-        status = int(sweep.status[c])
-        if status == PROVED:
-            key = (0, int(sweep.cusps[c]), int(sweep.nodes[c]), bool(sweep.internal_motion[c]))
+        kind = kind_of(sweep, c)
+        if kind == PROVED:
+            key = (0, int(sweep.cusps[c]), int(sweep.nodes[c]), int(sweep.internal_motion[c]) == 1)
         else:
-            key = (status, None, None, None)
-        count, total = groups.get(key, (0, 0.0))
-        groups[key] = (count + 1, total + float(size[c]))
+            key = ({CERTIFIED: 1, BOUNDARY: 2, UNDECIDED: 3}[kind], None, None, None)
+        groups.setdefault(key, []).append(c)
     order = sorted(groups, key=lambda k: (k[0], k[1] or 0, k[2] or 0, bool(k[3])))
-    rows = [[k[1], k[2], k[3], STATUS_NAME[k[0]], *groups[k]] for k in order]
-    columns = ["cusps", "nodes", "internal motion", "status", "cells", measure_name(sweep)]
-    names = ", ".join(sweep.names)
-    return Table(columns, rows, title=f"{result.name}: regions over ({names})")
+    names = {0: "proved", 1: STATUS_NAME[CERTIFIED], 2: STATUS_NAME[BOUNDARY], 3: STATUS_NAME[UNDECIDED]}
+    rows = []
+    for k in order:
+        members = np.array(groups[k])
+        total = float(sum(size[c] for c in members))
+        rows.append([k[1], k[2], k[3], names[k[0]], len(members), regions(sweep, members) if k[0] == 0 else None,
+                     round(total, 6), round(100.0 * total / whole, 2)])
+    columns = ["cusps", "nodes", "internal motion", "status", "cells", "regions", measure_name(sweep), "% of " + measure_name(sweep)]
+    proved = sum(r[7] for r in rows if r[3] == "proved")
+    title = f"{result.name}: regions over ({', '.join(sweep.names)}); {proved:.2f}% proved"
+    return Table(columns, rows, title=title)

@@ -133,13 +133,17 @@ def test_sweep_map_and_regions(files, reports):
     assert_image(f"{stem}_sweep_map.png", f"{stem}_sweep_map.pdf")
     regions = read_csv(f"{stem}_regions.csv")
     assert sum(int(r["cells"]) for r in regions) == np.sum(leaves)
+    not_proved = {1: 0, 2: 0}  # boundary leaves (certified or not), undecided cells
     for r in regions:
         if r["status"] == "proved":
             mine = leaves & (s["status"] == 0) & (s["cusps"] == int(r["cusps"])) & (s["nodes"] == int(r["nodes"]))
-            mine &= s["internal_motion"] == (r["internal motion"] == "True")
+            mine &= (s["internal_motion"] == 1) == (r["internal motion"] == "True")
+            assert int(r["cells"]) == np.sum(mine)
+            assert 1 <= int(r["regions"]) <= int(r["cells"])
         else:
-            mine = leaves & (s["status"] == {"boundary": 1, "undecided": 2}[r["status"]])
-        assert int(r["cells"]) == np.sum(mine)
+            not_proved[{"certified boundary": 1, "boundary, unexplained": 1, "undecided": 2}[r["status"]]] += int(r["cells"])
+    for status, cells in not_proved.items():
+        assert cells == np.sum(leaves & (s["status"] == status))
 
 
 def bad_files(good):
@@ -190,3 +194,15 @@ def test_module_entry_point_and_its_readme(files, reports):
     r = subprocess.run(["/usr/bin/python3", "-m", "thom_analysis", os.path.join(runs.WORK, "absent.h5")],
                        capture_output=True, text=True, timeout=60, env=env)
     assert r.returncode == 2 and len(r.stderr.strip().splitlines()) == 1, r.stderr
+
+
+def test_regions_are_edge_connected_components():
+    from types import SimpleNamespace
+    # Four unit cells in a row, the third refined into halves, and one cell apart; cells
+    # touching only at a corner are separate regions.
+    boxes = [[[0, 1], [0, 1]], [[1, 2], [0, 1]], [[2, 3], [0, 0.5]], [[2, 3], [0.5, 1]],
+             [[5, 6], [0, 1]], [[6, 7], [1, 2]]]
+    sweep = SimpleNamespace(params=np.array(boxes, dtype=float))
+    assert sweep_map.regions(sweep, np.arange(4)) == 1
+    assert sweep_map.regions(sweep, np.array([0, 2, 3])) == 2
+    assert sweep_map.regions(sweep, np.arange(6)) == 3
