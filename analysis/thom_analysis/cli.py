@@ -13,13 +13,17 @@ from .h5file import ThomFileError, load
 PROG = "thom_report"
 
 
-def report(path, out_dir, posture=None, theta1=None):
+def report(path, out_dir, posture=None, theta1=None, sections=()):
     """Writes every figure and table of `path` into out_dir; returns the paths."""
     result = load(path)
     stem = os.path.join(out_dir, result.name)
     written = []
     if result.is_sweep:
-        written += figures.save(sweep_map.sweep_figure(result), f"{stem}_sweep_map")
+        if not sections:
+            written += figures.save(sweep_map.sweep_figure(result), f"{stem}_sweep_map")
+        for section in sections:  # one map per --section
+            tag = "_".join(f"{n}_{v:g}" for n, v in section.items())
+            written += figures.save(sweep_map.sweep_figure(result, section), f"{stem}_sweep_map_{tag}")
         regions = sweep_map.region_table(result)
         written += regions.write(f"{stem}_regions")
         print(regions.to_markdown())
@@ -52,7 +56,17 @@ def main(argv=None):
                         help="joint point of the robot picture (default: the posture-change certificate)")
     parser.add_argument("--theta1", metavar="T", type=float, default=None,
                         help="theta1 of the slice of a 3-D collision paving")
+    parser.add_argument("--section", metavar="NAME=VALUE", action="append", default=[],
+                        help="a sweep of more than two parameters: the map of the cells whose NAME range "
+                             "holds VALUE (repeatable: one map each; default: the middle of each extra range)")
     args = parser.parse_args(argv)
+    sections = []
+    for text in args.section:
+        try:
+            name, value = text.split("=")
+            sections.append({name.strip(): float(value)})
+        except ValueError:
+            return _fail(text, "--section expects NAME=VALUE, e.g. r2=0.5")
     posture = None
     if args.posture is not None:
         try:
@@ -66,10 +80,12 @@ def main(argv=None):
     except OSError as e:
         return _fail(args.out_dir, f"cannot create output folder ({e.strerror or e})")
     try:
-        for path in report(args.file, args.out_dir, posture, args.theta1):
+        for path in report(args.file, args.out_dir, posture, args.theta1, sections):
             print(path)
     except ThomFileError as e:
         return _fail(e.path, e.reason)
+    except ValueError as e:  # a --section naming no swept parameter
+        return _fail(args.file, str(e))
     except OSError as e:  # writing the outputs
         return _fail(e.filename or args.out_dir, f"cannot write ({e.strerror or e})")
     except Exception as e:  # a bug of this tool, still reported on one line

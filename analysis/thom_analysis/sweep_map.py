@@ -89,14 +89,35 @@ def class_colors(pairs):
     return {pair: cmap(i % cmap.N) for i, pair in enumerate(pairs)}
 
 
-def sweep_figure(result):
+def section_of(sweep, section=None):
+    """The leaves drawn and the two axes drawn. A sweep of more than two parameters is
+    cut: `section` maps a swept parameter's name to a value (the leaves whose range holds
+    it); the parameters not cut, the first two of them, are drawn. Parameters beyond two
+    that `section` leaves out are cut at the middle of their range."""
+    names = list(sweep.names)
+    section = dict(section or {})
+    for name in section:
+        if name not in names:
+            raise ValueError(f"--section {name}: not a swept parameter (swept: {', '.join(names)})")
+    free = [i for i, n in enumerate(names) if n not in section]
+    for i in free[2:]:
+        section[names[i]] = 0.5 * (sweep.params[:, i, 0].min() + sweep.params[:, i, 1].max())
+    free = free[:2]
+    cells = leaves(sweep)
+    for name, value in section.items():
+        i = names.index(name)
+        cells = cells[(sweep.params[cells, i, 0] <= value) & (value <= sweep.params[cells, i, 1])]
+    return cells, free, section
+
+
+def sweep_figure(result, section=None):
     sweep = result.sweep
-    one_d = sweep.params.shape[1] == 1
+    cells, axes, cut = section_of(sweep, section)
+    one_d = len(axes) == 1
     fig = Figure(figsize=(9.0, 3.4) if one_d else (8.0, 7.0), layout="constrained")
     ax = fig.subplots()
-    cells = leaves(sweep)
-    x = sweep.params[:, 0]
-    y = sweep.params[:, 1] if not one_d else np.tile([0.0, 1.0], (len(x), 1))
+    x = sweep.params[:, axes[0]]
+    y = sweep.params[:, axes[1]] if not one_d else np.tile([0.0, 1.0], (len(x), 1))
     colors = class_colors(classes(sweep))
     handles = []
     kinds = np.array([kind_of(sweep, c) for c in cells], dtype=object)
@@ -131,12 +152,14 @@ def sweep_figure(result):
                               label=f"internal motion ({len(moving)} cells)"))
     ax.set_xlim(x[cells].min(), x[cells].max())
     ax.set_ylim(y[cells].min(), y[cells].max())
-    ax.set_xlabel(notation.symbol(sweep.names[0]))
+    ax.set_xlabel(notation.symbol(sweep.names[axes[0]]))
     if one_d:
         ax.set_yticks([])
     else:
-        ax.set_ylabel(notation.symbol(sweep.names[1]))
+        ax.set_ylabel(notation.symbol(sweep.names[axes[1]]))
     fixed = notation.parameters_title(sweep.full_params[0], skip=sweep.names)
+    if cut:
+        fixed += ";  section " + ", ".join(f"{notation.symbol(n)} = {v:g}" for n, v in cut.items())
     share = measure(sweep, cells[kinds == PROVED]).sum() / max(measure(sweep, cells).sum(), 1e-300)
     ax.set_title(f"cusps and nodes over {len(cells)} cells, {100 * share:.1f}% of the {measure_name(sweep)} "
                  f"proved;  {fixed}", fontsize=10)
