@@ -323,7 +323,10 @@ void JobState::conclude_verification(int cell) {
   const SearchCounts counts = counts_of(s.report);
   v.cusps = counts.cusps;
   v.nodes = counts.nodes;
-  v.verdict = s.role == CellRole::Witness ? (proved ? Verdict::Agrees : Verdict::Inconclusive)
+  // A witness's class counts only when it is proved, internal motion included: lines
+  // found but not proved to exist leave it inconclusive.
+  const bool class_proved = proved && (s.internal_motion.lines.empty() || s.internal_motion.everywhere());
+  v.verdict = s.role == CellRole::Witness ? (class_proved ? Verdict::Agrees : Verdict::Inconclusive)
                                           : verification_verdict(counts_of(cells_.at(s.verifies).state.report), counts, proved);
   v.seconds = s.seconds;
   verified_.push_back(v);
