@@ -162,7 +162,7 @@ def sweep_figure(result, section=None):
         fixed += ";  section " + ", ".join(f"{notation.symbol(n)} = {v:g}" for n, v in cut.items())
     share = measure(sweep, cells[kinds == PROVED]).sum() / max(measure(sweep, cells).sum(), 1e-300)
     ax.set_title(f"cusps and nodes over {len(cells)} cells, {100 * share:.1f}% of the {measure_name(sweep)} "
-                 f"proved;  {fixed}", fontsize=10)
+                 f"proved\n{fixed}", fontsize=10)
     ax.legend(handles=handles, loc="upper left", bbox_to_anchor=(1.01, 1.0), fontsize=9,
               frameon=False)
     return fig
