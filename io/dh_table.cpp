@@ -8,7 +8,7 @@
 #include "arith/constants.hpp"
 #include "arith/decimal.hpp"
 #include "arith/rounding.hpp"
-#include "arith/trig.hpp"
+#include "arith/sincos.hpp"
 
 namespace thom {
 namespace {

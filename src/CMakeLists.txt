@@ -3,7 +3,7 @@ add_library(thom_core STATIC
   arith/decimal.cpp
   arith/param_form.cpp
   arith/root_trig.cpp
-  arith/trig.cpp
+  arith/sincos.cpp
   trig/harmonics.cpp
   trig/trig_bundle.cpp
   trig/trig_poly.cpp

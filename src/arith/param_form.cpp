@@ -2,7 +2,7 @@
 
 #include <stdexcept>
 
-#include "arith/trig.hpp"
+#include "arith/sincos.hpp"
 
 namespace thom {
 namespace {

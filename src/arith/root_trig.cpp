@@ -3,7 +3,7 @@
 #include <array>
 #include <limits>
 
-#include "arith/trig.hpp"
+#include "arith/sincos.hpp"
 
 namespace thom {
 namespace {

@@ -1,6 +1,6 @@
 #include "collision/chain_motion.hpp"
 
-#include "arith/trig.hpp"
+#include "arith/sincos.hpp"
 #include "trig/rotation.hpp"
 
 namespace thom {

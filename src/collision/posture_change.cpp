@@ -5,7 +5,7 @@
 #include <numeric>
 
 #include "arith/constants.hpp"
-#include "arith/trig.hpp"
+#include "arith/sincos.hpp"
 #include "collision/injectivity.hpp"
 #include "newton/interval_newton.hpp"
 #include "trig/trig_bundle.hpp"

@@ -1,6 +1,6 @@
 #include "model/kinematic_map.hpp"
 
-#include "arith/trig.hpp"
+#include "arith/sincos.hpp"
 
 namespace thom {
 namespace {

@@ -4,7 +4,7 @@
 #include <cmath>
 
 #include "arith/constants.hpp"
-#include "arith/trig.hpp"
+#include "arith/sincos.hpp"
 #include "newton/interval_newton.hpp"
 #include "search/ball_domain.hpp"
 #include "search/line_roots.hpp"

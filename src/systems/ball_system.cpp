@@ -3,7 +3,7 @@
 #include <vector>
 
 #include "arith/root_trig.hpp"
-#include "arith/trig.hpp"
+#include "arith/sincos.hpp"
 #include "trig/rotation.hpp"
 
 namespace thom {

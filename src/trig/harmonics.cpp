@@ -4,7 +4,7 @@
 #include <cstdlib>
 #include <stdexcept>
 
-#include "arith/trig.hpp"
+#include "arith/sincos.hpp"
 
 namespace thom {
 

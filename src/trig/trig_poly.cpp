@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cstdlib>
 
-#include "arith/trig.hpp"
+#include "arith/sincos.hpp"
 
 namespace thom {
 namespace {

@@ -10,6 +10,6 @@ thom_add_gtest(test_arith_rounding SOURCES test_rounding_guard.cpp LIBS ${ARITH_
 thom_add_gtest(test_arith_interval_ops SOURCES test_interval_ops.cpp LIBS ${ARITH_LIBS})
 thom_add_gtest(test_arith_constants SOURCES test_constants.cpp LIBS ${ARITH_LIBS})
 thom_add_gtest(test_arith_decimal SOURCES test_decimal.cpp LIBS ${ARITH_LIBS})
-thom_add_gtest(test_arith_trig SOURCES test_trig.cpp LIBS ${ARITH_LIBS})
+thom_add_gtest(test_arith_sincos SOURCES test_sincos.cpp LIBS ${ARITH_LIBS})
 thom_add_gtest(test_arith_root_trig SOURCES test_root_trig.cpp LIBS ${ARITH_LIBS})
 thom_add_gtest(test_arith_interval_eigen SOURCES test_interval_eigen.cpp LIBS ${ARITH_LIBS})

@@ -8,7 +8,7 @@
 #include <benchmark/benchmark.h>
 
 #include "arith/rounding.hpp"
-#include "arith/trig.hpp"
+#include "arith/sincos.hpp"
 #include "model/kinematic_map.hpp"
 #include "newton/interval_newton.hpp"
 #include "systems/ball_system.hpp"

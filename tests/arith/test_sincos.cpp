@@ -1,4 +1,4 @@
-// thom's guaranteed sin/cos (src/arith/trig.hpp) against the exact ranges computed in
+// thom's guaranteed sin/cos (src/arith/sincos.hpp) against the exact ranges computed in
 // MPFR at 256 bits (mpfr_interval.hpp: end-point values rounded outward, plus ±1 or 0 at
 // every multiple of π/2 inside, placed against a bracket of π). Over 100,000 intervals:
 // points, tiny, moderate and wide widths, negative arguments, magnitudes up to 1e8,
@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "arith/trig.hpp"
+#include "arith/sincos.hpp"
 #include "mpfr_interval.hpp"
 #include "random_doubles.hpp"
 #include "test_support.hpp"

@@ -1,4 +1,4 @@
-#include "arith/trig.hpp"
+#include "arith/sincos.hpp"
 
 #include <array>
 #include <cmath>
