@@ -26,6 +26,7 @@ add_library(thom_core STATIC
   search/pair_search.cpp
   search/pair_test.cpp
   search/singular_cover.cpp
+  search/smear_direction.cpp
   search/resolve.cpp
   search/sweep.cpp
   collision/spec.cpp

@@ -1,21 +1,18 @@
 // The branching step the searches share once a box passed their cheap exclusion tests:
 // one interval Newton step (empty: excluded; unique: certify; a good contraction: keep
 // the contracted box), ε-inflation near a root (the root often sits on the border),
-// then undecided at the precision or bisection along the largest smear.
+// then undecided at the precision or bisection along the largest smear
+// (src/DESIGN.md §Branch and bound).
 #pragma once
 
 #include <vector>
 
 #include "newton/interval_newton.hpp"
 #include "search/records.hpp"
+#include "search/smear_direction.hpp"
 #include "search/stats.hpp"
 
 namespace thom {
-
-/// Index of the coordinate to bisect: the largest smear |J_ij|·w_j summed over rows,
-/// relative to each row's total (Ibex's "smearsumrel"). Defined in cusp_search.cpp.
-template <int N>
-int smear_direction(const IMatrix<N>& jac, const Box<N>& x);
 
 template <int N, class Certify>
 void newton_or_bisect(const SquareSystem<N>& sys, const Box<N>& x, const IMatrix<N>& jac, const Box<N>& limit,

@@ -1,7 +1,6 @@
 #include "search/node_search.hpp"
 
 #include "search/ball_domain.hpp"
-#include "search/cusp_search.hpp"
 #include "search/newton_branch.hpp"
 #include "search/pair_test.hpp"
 

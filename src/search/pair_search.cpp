@@ -3,7 +3,6 @@
 #include <cmath>
 
 #include "arith/constants.hpp"
-#include "search/cusp_search.hpp"
 #include "search/newton_branch.hpp"
 #include "search/pair_test.hpp"
 
