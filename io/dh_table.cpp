@@ -33,7 +33,7 @@ int half_turns_to_reduce(const DhAngle& a, bool upper_closed) {
     const int floor_half = (k >= 0) ? k / 2 : -((-k + 1) / 2);
     return upper_closed ? -((k <= 0) ? (-k) / 2 : -((k + 1) / 2)) : floor_half;
   }
-  const double v = a.approx() / 3.141592653589793;
+  const double v = a.approx() / kPi;
   return upper_closed ? static_cast<int>(std::ceil(v)) : static_cast<int>(std::floor(v));
 }
 
@@ -140,7 +140,7 @@ DhConversion convert_dh(const DhTable& t) {
     if (lo(c) > 0.0 && e <= 0.5)
       phi = {0, Interval(phi0) + symmetric(hi(Interval(1.05) * Interval(e)))};
     else
-      phi = {0, Interval(phi0) + symmetric(3.1415926535897936)};  // a wide tip box: any direction
+      phi = {0, Interval(phi0) + symmetric(kPiUp)};  // a wide tip box: any direction
   }
   m.offset3 = row3.theta + phi;
 

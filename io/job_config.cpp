@@ -12,6 +12,7 @@
 #include <cstring>
 #include <fstream>
 
+#include "arith/constants.hpp"
 #include "arith/decimal.hpp"
 #include "io/collision_config.hpp"
 #include "io/config_values.hpp"
@@ -30,7 +31,7 @@ constexpr std::array<const char*, 3> kOutputKeys = {"file", "flush_seconds", "ch
 constexpr int kRequired = 4;  // d2, d3, d4, r2 (the first four of Parameters::kNames)
 constexpr int kMaxRefineDepth = 20;
 constexpr int kMaxVerify = 1000;
-constexpr double kMaxAngle = 6.283185307179586;  // 2π, rounded down
+constexpr double kMaxAngle = kTwoPi;  // 2π, rounded down
 constexpr double kMaxLength = 1e6;
 
 template <std::size_t N>
@@ -150,7 +151,7 @@ void read_sweep(JobConfig& c, const ConfigSite& at, const std::string& v) {
 
 // [dh] gives the robot: not together with [manipulator], nor with a sweep of thom's
 // parameters (their names would not be the table's).
-void apply_dh(JobConfig& c, DhConfig dh, int manipulator_line, std::array<bool, 7>& given) {
+void apply_dh(JobConfig& c, DhConfig dh, int manipulator_line, std::array<bool, kParamCount>& given) {
   if (manipulator_line > 0)
     throw ConfigError(c.path, std::max(manipulator_line, dh.line), manipulator_line > dh.line ? "[manipulator]" : "[dh]",
                       "[manipulator] and [dh] both give the robot: use one of them");
@@ -192,7 +193,7 @@ void check_together(const JobConfig& c, const std::string& path, const std::map<
   too_coarse("search.node_precision", c.search.node_precision, joint, "the joint box");
   if (c.search.band_width > 0.0) too_coarse("search.band_width", c.search.band_width, w3, "the theta3 range");
   if (c.singular_set_precision > 0.0)
-    too_coarse("search.singular_set_precision", c.singular_set_precision, 6.283185307179586, "the torus (2*pi)");
+    too_coarse("search.singular_set_precision", c.singular_set_precision, kTwoPi, "the torus (2*pi)");
   if (c.sweep.active() && sweep_cell_count(c.sweep) > static_cast<std::uint64_t>(INT32_MAX)) {
     const std::string last = "sweep." + std::string(Parameters::kNames[c.sweep.axes.back().parameter]);
     const auto [l, k] = line(last, last);
@@ -220,7 +221,7 @@ JobConfig parse_config(const std::string& path, const std::string& text) {
   c.path = path;
   c.text = text;
   c.search.theta2 = c.search.theta3 = default_joint_range();
-  std::array<bool, 7> given{};
+  std::array<bool, kParamCount> given{};
   std::map<std::string, int> line_of;  // "section.key" -> line
   for (const IniEntry& e : doc.entries) {
     const ConfigSite at{path, e.line, e.key};

@@ -217,7 +217,8 @@ std::string header(const JobConfig& c, const char* what) {
 
 std::string constants(const Parameters& p) {
   std::string s = "Constants\n";
-  for (int i = 0; i < 7; ++i) s += "  " + std::string(Parameters::kNames[i]) + " = " + interval_text(p[i]) + ";\n";
+  for (int i = 0; i < kParamCount; ++i)
+    s += "  " + std::string(Parameters::kNames[i]) + " = " + interval_text(p[i]) + ";\n";
   // α2 = π/2 − β2, α3 = −π/2 + β3
   s += "  ca2 = sin(beta2);\n  sa2 = cos(beta2);\n  ca3 = sin(beta3);\n  sa3 = -cos(beta3);\n";
   return s;

@@ -5,7 +5,7 @@
 namespace thom {
 
 int parameter_index(const std::string& name) {
-  for (int i = 0; i < 7; ++i)
+  for (int i = 0; i < kParamCount; ++i)
     if (Parameters::kNames[i] == name) return i;
   return -1;
 }

@@ -122,7 +122,7 @@ Box<2> SingularSetColumns::joint_at(std::size_t i) const { return box_at<2>(join
 // ---- cells
 
 void CellColumns::add(const CellState& c) {
-  for (int p = 0; p < 7; ++p) put(params, c.params[p]);
+  for (int p = 0; p < kParamCount; ++p) put(params, c.params[p]);
   put_value(seconds, c.seconds);
   put_value(search_seconds, c.report.cusp_seconds);
   put_value(search_seconds, c.report.node_seconds);
@@ -142,7 +142,7 @@ void CellColumns::add(const CellState& c) {
 }
 CellState CellColumns::at(std::size_t i) const {
   CellState c;
-  for (int p = 0; p < 7; ++p) c.params[p] = interval_at(params.row(i) + 2 * p);
+  for (int p = 0; p < kParamCount; ++p) c.params[p] = interval_at(params.row(i) + 2 * p);
   c.seconds = seconds.values[i];
   c.report.cusp_seconds = search_seconds.row(i)[0];
   c.report.node_seconds = search_seconds.row(i)[1];
@@ -181,7 +181,7 @@ std::string SweepColumns::names() const {
 
 void SweepColumns::add(const CellState& c) {
   for (const int p : swept) put(params, c.params[p]);
-  for (int p = 0; p < 7; ++p) put(full_params, c.params[p]);
+  for (int p = 0; p < kParamCount; ++p) put(full_params, c.params[p]);
   put_value(seconds, c.seconds);
   // Counts exist only for resolved cells and searches that ran; -1 otherwise.
   put_value(cusps, c.complete && c.report.cusps_searched ? static_cast<std::int32_t>(c.report.cusps.size()) : -1);
@@ -196,7 +196,7 @@ void SweepColumns::add(const CellState& c) {
 // ---- verification designs
 
 void VerifyColumns::add(const VerifyRecord& v) {
-  for (int p = 0; p < 7; ++p) put(params, v.design[p]);
+  for (int p = 0; p < kParamCount; ++p) put(params, v.design[p]);
   put_value(seconds, v.seconds);
   put_value(cell, v.cell);
   put_value(sample, v.sample);
@@ -209,7 +209,7 @@ VerifyRecord VerifyColumns::at(std::size_t i, CellRole role) const {
   VerifyRecord v;
   v.role = role;
   v.internal_motion = internal_motion.values[i] != 0 ? 1 : 0;
-  for (int p = 0; p < 7; ++p) v.design[p] = interval_at(params.row(i) + 2 * p);
+  for (int p = 0; p < kParamCount; ++p) v.design[p] = interval_at(params.row(i) + 2 * p);
   v.seconds = seconds.values[i];
   v.cell = cell.values[i];
   v.sample = sample.values[i];

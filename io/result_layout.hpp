@@ -211,7 +211,7 @@ struct SingularSetColumns : Columns<SingularSetColumns> {
 /// One row per cell, single case included (/cells): what a cell is and the scalar part
 /// of its resolved report.
 struct CellColumns : Columns<CellColumns> {
-  Table<double> params{{7, 2}}, seconds, search_seconds{{2}};  // search: (cusp, node)
+  Table<double> params{{kParamCount, 2}}, seconds, search_seconds{{2}};  // search: (cusp, node)
   Table<std::int32_t> parent, depth, ball_roots_at_cusps, cusps_without_ball_root;
   Table<std::int8_t> status, complete, searched{{2}}, role;
   Table<std::int32_t> verifies, sample;  // verification cells: the cell verified, the design's index
@@ -241,7 +241,7 @@ struct CellColumns : Columns<CellColumns> {
 
 /// The sweep summary (/sweep), one row per sweep cell. Read back only to be checked.
 struct SweepColumns : Columns<SweepColumns> {
-  Table<double> params, full_params{{7, 2}}, seconds;
+  Table<double> params, full_params{{kParamCount, 2}}, seconds;
   Table<std::int32_t> cusps, nodes, parent, depth;
   Table<std::int8_t> internal_motion, status, cusp_proof;
   std::vector<int> swept;  // indices into Parameters::kNames
@@ -265,7 +265,7 @@ struct SweepColumns : Columns<SweepColumns> {
 /// The same columns for the boundary witnesses (/witness), whose verdict says only
 /// whether the design was fully proved.
 struct VerifyColumns : Columns<VerifyColumns> {
-  Table<double> params{{7, 2}}, seconds;
+  Table<double> params{{kParamCount, 2}}, seconds;
   Table<std::int32_t> cell, sample, cusps, nodes;
   Table<std::int8_t> verdict, internal_motion;
   template <class S, class V>

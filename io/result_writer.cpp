@@ -130,11 +130,11 @@ void write_root_attributes(hid_t f, const RunRecord& run, const ConfigFacts& fac
 void write_parameters(hid_t f, const RunRecord& run, const ConfigFacts& facts) {
   Table<double> t({2});
   const bool from_config = (run.grid_next < run.grid_end || run.cells.empty()) && facts.box;
-  for (int p = 0; p < 7 && from_config; ++p) {
+  for (int p = 0; p < kParamCount && from_config; ++p) {
     t.values.push_back(lo((*facts.box)[p]));
     t.values.push_back(hi((*facts.box)[p]));
   }
-  for (int p = 0; p < 7 && !from_config; ++p) {
+  for (int p = 0; p < kParamCount && !from_config; ++p) {
     double l = std::numeric_limits<double>::quiet_NaN(), h = l;
     for (std::size_t i = 0; i < run.cells.size(); ++i) {
       const Interval& x = run.cells[i].params[p];  // verification designs lie inside cells

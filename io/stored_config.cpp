@@ -27,7 +27,7 @@ JobConfig stored_config(const RunRecord& run, const std::string& file) {
   }
   if (!c.sweep.active() && run.cells.empty()) refuse("no cell");
   for (std::size_t i = 0; i < run.cells.size(); ++i)
-    for (int p = 0; p < 7; ++p) {
+    for (int p = 0; p < kParamCount; ++p) {
       const Interval& x = run.cells[i].params[p];
       if (swept[p] ? !inside(x, c.manipulator[p]) : !same(x, c.manipulator[p]))
         refuse("cell " + std::to_string(i) + " has " + std::string(Parameters::kNames[p]) + " outside the config's");

@@ -41,7 +41,7 @@ void print_conversion(const thom::JobConfig& c) {
   const thom::DhConfig& dh = *c.dh;
   std::cout << "[dh] of " << c.path << " (" << (dh.table.convention == thom::DhConvention::Classic ? "classic" : "modified")
             << " convention) as thom's parameters:\n[manipulator]\n";
-  for (int i = 0; i < 7; ++i)
+  for (int i = 0; i < thom::kParamCount; ++i)
     std::cout << thom::Parameters::kNames[i] << " = " << interval_text(c.manipulator[i]) << "\n";
   std::cout << "\nthom's joint angles and workspace from the table's joint variables q and the tip's\n"
                "coordinate h along joint axis 1 (rho: distance from axis 1, the same in both):\n"

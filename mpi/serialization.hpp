@@ -51,7 +51,7 @@ void serialize(Ar& ar, thom::Box<N>& b, unsigned) {
 
 template <class Ar>
 void serialize(Ar& ar, thom::Parameters& p, unsigned) {
-  for (int i = 0; i < 7; ++i) ar & p[i];
+  for (int i = 0; i < thom::kParamCount; ++i) ar & p[i];
 }
 
 template <class Ar>

@@ -19,7 +19,7 @@ std::uint64_t splitmix(std::uint64_t& state) {
 // The seed of a cell: its 14 bounds, bit for bit, mixed in parameter order.
 std::uint64_t seed_of(const Parameters& cell) {
   std::uint64_t state = 0x7468'6f6d'7665'7269ull;  // "thomveri"
-  for (int p = 0; p < 7; ++p)
+  for (int p = 0; p < kParamCount; ++p)
     for (const double b : {lo(cell[p]), hi(cell[p])}) {
       std::uint64_t mixed = state ^ std::bit_cast<std::uint64_t>(b);
       state = splitmix(mixed);

@@ -6,8 +6,16 @@
 
 namespace thom {
 
-inline Interval pi_interval() { return Interval(0x1.921fb54442d18p+1, 0x1.921fb54442d19p+1, true); }
-inline Interval two_pi_interval() { return Interval(0x1.921fb54442d18p+2, 0x1.921fb54442d19p+2, true); }
+/// The doubles just below and just above π and 2π: the bounds of the enclosures below.
+/// kPi and kTwoPi (the doubles nearest π and 2π) serve wherever a double only chooses —
+/// a lift of the torus, a cut, a default range — and proves nothing.
+constexpr double kPi = 0x1.921fb54442d18p+1;
+constexpr double kPiUp = 0x1.921fb54442d19p+1;
+constexpr double kTwoPi = 0x1.921fb54442d18p+2;
+constexpr double kTwoPiUp = 0x1.921fb54442d19p+2;
+
+inline Interval pi_interval() { return Interval(kPi, kPiUp, true); }
+inline Interval two_pi_interval() { return Interval(kTwoPi, kTwoPiUp, true); }
 inline Interval half_pi_interval() { return Interval(0x1.921fb54442d18p+0, 0x1.921fb54442d19p+0, true); }
 
 // π/2 = P1 + P2 + P3 with P1, P2 of 26 significant bits each (Cody–Waite): k·P1 and k·P2

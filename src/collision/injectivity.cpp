@@ -9,7 +9,6 @@
 namespace thom {
 namespace {
 
-constexpr double kTwoPi = 6.283185307179586;
 constexpr double kHullMax = 0.6;       // local tests only on boxes at most this wide
 constexpr int kDepth = 16;             // halvings of a pair of boxes
 constexpr std::int64_t kBudget = 250000;  // pair tests in all

@@ -13,8 +13,6 @@
 namespace thom {
 namespace {
 
-constexpr double kPi = 3.141592653589793;
-constexpr double kTwoPi = 6.283185307179586;
 
 double wrap(double v) {  // into [−π, π)
   const double w = v - kTwoPi * std::floor((v + kPi) / kTwoPi);

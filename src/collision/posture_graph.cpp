@@ -10,7 +10,6 @@
 namespace thom {
 namespace {
 
-constexpr double kTwoPi = 6.283185307179586;
 
 bool positive_overlap(const Interval& a, const Interval& b) {
   return std::max(lo(a), lo(b)) < std::min(hi(a), hi(b));

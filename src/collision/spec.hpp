@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "arith/constants.hpp"
 #include "arith/interval.hpp"
 
 namespace thom {
@@ -47,7 +48,7 @@ struct CollisionSpec {
   double singular_precision = 0.0;         // free boxes meeting the singular set are cut down
                                            // to this width; 0: 4 × precision
   double det_precision() const { return singular_precision > 0.0 ? singular_precision : 4.0 * precision; }
-  Interval theta1{-3.1415926535897936, 3.1415926535897936};  // the θ1 range (3-D pavings)
+  Interval theta1{-kPiUp, kPiUp};  // the θ1 range (3-D pavings)
   PairMethod method = PairMethod::Plane;
   std::vector<PathSpec> paths;
 

@@ -6,19 +6,20 @@
 #include <string_view>
 
 #include "arith/interval.hpp"
+#include "arith/param_form.hpp"  // kParamCount
 
 namespace thom {
 
 struct Parameters {
   Interval d2{1.0}, d3{0.0}, d4{0.0}, r2{0.0}, r3{0.0}, beta2{0.0}, beta3{0.0};
 
-  static constexpr std::array<std::string_view, 7> kNames = {"d2", "d3", "d4", "r2",
-                                                             "r3", "beta2", "beta3"};
+  static constexpr std::array<std::string_view, kParamCount> kNames = {"d2", "d3", "d4", "r2",
+                                                                       "r3", "beta2", "beta3"};
   Interval& operator[](int i);
   const Interval& operator[](int i) const;
   /// Every parameter is a single double.
   bool is_point() const;
-  std::array<Interval, 7> values() const;
+  std::array<Interval, kParamCount> values() const;
 };
 
 inline Interval& Parameters::operator[](int i) {
@@ -28,13 +29,13 @@ inline Interval& Parameters::operator[](int i) {
 inline const Interval& Parameters::operator[](int i) const {
   return const_cast<Parameters&>(*this)[i];
 }
-inline std::array<Interval, 7> Parameters::values() const {
-  std::array<Interval, 7> v;
-  for (int i = 0; i < 7; ++i) v[i] = (*this)[i];
+inline std::array<Interval, kParamCount> Parameters::values() const {
+  std::array<Interval, kParamCount> v;
+  for (int i = 0; i < kParamCount; ++i) v[i] = (*this)[i];
   return v;
 }
 inline bool Parameters::is_point() const {
-  for (int i = 0; i < 7; ++i)
+  for (int i = 0; i < kParamCount; ++i)
     if (lo((*this)[i]) != hi((*this)[i])) return false;
   return true;
 }

@@ -11,7 +11,7 @@ Box<4> BallDomain::box_covering(double d) {
   return Box<4>(Interval(-p, p), Interval(-p, p), Interval(kRMin, max_r(d)), Interval(-kMargin, p));
 }
 
-double BallDomain::max_difference() { return 3.1415926535897936 + kMargin; }
+double BallDomain::max_difference() { return kPiUp + kMargin; }
 
 // |x+ − x−|² = 4r and max-norm ≤ δ ⇒ r ≤ δ²/2.
 double BallDomain::max_r(double d) {

@@ -8,12 +8,11 @@
 namespace thom {
 
 Where locate_mod_2pi(const Interval& x, const Interval& a) {
-  const double two_pi = 6.283185307179586;
-  if (!(width(x) < two_pi) || !(width(a) < two_pi)) {
+  if (!(width(x) < kTwoPi) || !(width(a) < kTwoPi)) {
     // a covers the circle, or x wraps around it: only "inside the full circle" is certain.
     return width(a) >= hi(two_pi_interval()) ? Where::Inside : Where::Straddles;
   }
-  const double k0 = std::round((mid(x) - mid(a)) / two_pi);
+  const double k0 = std::round((mid(x) - mid(a)) / kTwoPi);
   bool any_overlap = false;
   for (double k = k0 - 1; k <= k0 + 1; k += 1.0) {
     const Interval xk = x - Interval(k) * two_pi_interval();
@@ -66,7 +65,7 @@ std::vector<Box<2>> JointDomain::outside_bands() const {
 Box<2> JointDomain::reduce(const Box<2>& b) {
   Box<2> r;
   for (int i = 0; i < 2; ++i) {
-    const double k = std::floor((mid(b(i)) + 3.141592653589793) / 6.283185307179586);
+    const double k = std::floor((mid(b(i)) + kPi) / kTwoPi);
     r(i) = b(i) - Interval(k) * two_pi_interval();
   }
   return r;

@@ -9,10 +9,10 @@
 namespace thom {
 
 double torus_gap_sup(const Interval& d) {
-  const double two_pi = 6.283185307179586, pi_hi = hi(pi_interval());
-  if (!(width(d) < two_pi)) return pi_hi;
+  const double pi_hi = hi(pi_interval());
+  if (!(width(d) < kTwoPi)) return pi_hi;
   // d − 2πk for the k that centres it; the gap to 2πZ of t ∈ [−π, π] is |t|.
-  const double k = std::round(mid(d) / two_pi);
+  const double k = std::round(mid(d) / kTwoPi);
   const Interval t = d - Interval(k) * two_pi_interval();
   if (lo(t) <= -pi_hi || hi(t) >= pi_hi) return pi_hi;
   return std::min(mag(t), pi_hi);

@@ -46,7 +46,7 @@ bool box_less(const Box<N>& a, const Box<N>& b) {
 Box<2> align(const Box<2>& b, const Box<2>& near) {
   Box<2> r;
   for (int i = 0; i < 2; ++i) {
-    const double k = std::round((mid(near(i)) - mid(b(i))) / 6.283185307179586);
+    const double k = std::round((mid(near(i)) - mid(b(i))) / kTwoPi);
     r(i) = b(i) + Interval(k) * two_pi_interval();
   }
   return r;
@@ -88,7 +88,7 @@ bool is_cusp_root_on(const BallRoot& b, const CuspRecord& c, const Parameters& q
   }
   if (box_subset<2>(t, m) && kernel_angle_in(b.unique(kPhi), sys.read(t).w)) return true;
   int widest = -1;
-  for (int i = 0; i < 7; ++i)
+  for (int i = 0; i < kParamCount; ++i)
     if (width(q[i]) > 0.0 && (widest < 0 || width(q[i]) > width(q[widest]))) widest = i;
   if (depth == 0 || widest < 0) return false;
   Parameters low = q, high = q;

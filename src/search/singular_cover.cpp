@@ -15,7 +15,7 @@ constexpr std::size_t kMaxNodes = std::size_t{1} << 21;
 }  // namespace
 
 SingularCover::SingularCover(const MapReadings& map, int depth, bool whole_singular_set)
-    : leaf_size_(6.283185307179586 / std::ldexp(1.0, depth)) {
+    : leaf_size_(kTwoPi / std::ldexp(1.0, depth)) {
   UpwardRounding up;
   const Interval side(-hi(pi_interval()), hi(pi_interval()));
   root_ = build(map, Box<2>(side, side), 0, depth, whole_singular_set);
@@ -75,15 +75,14 @@ void SingularCover::collect(int n, const Box<2>& box, double min_size, Query& q)
 SingularCover::Query SingularCover::query(const Box<2>& box) const {
   Query q;
   if (root_ < 0) return q;
-  const double two_pi = 6.283185307179586;
-  if (!(width(box(0)) < two_pi) || !(width(box(1)) < two_pi)) {
+  if (!(width(box(0)) < kTwoPi) || !(width(box(1)) < kTwoPi)) {
     q.touches = true;
     q.image = nodes_[root_].image;
     return q;
   }
   const double min_size = 0.25 * std::max(width(box(0)), width(box(1)));
   // The lifts of the box that meet the base square [−π, π]².
-  const double k0 = std::round(mid(box(0)) / two_pi), k1 = std::round(mid(box(1)) / two_pi);
+  const double k0 = std::round(mid(box(0)) / kTwoPi), k1 = std::round(mid(box(1)) / kTwoPi);
   for (double a = k0 - 1; a <= k0 + 1; a += 1.0)
     for (double b = k1 - 1; b <= k1 + 1; b += 1.0) {
       const Box<2> lift(box(0) - Interval(a) * two_pi_interval(), box(1) - Interval(b) * two_pi_interval());
@@ -108,7 +107,7 @@ std::vector<Box<2>> SingularCover::leaf_images() const {
 
 std::vector<Box<2>> singular_set_boxes(const MapReadings& map, double precision) {
   int depth = 0;
-  while (depth < 14 && 6.283185307179586 / std::ldexp(1.0, depth) > precision) ++depth;
+  while (depth < 14 && kTwoPi / std::ldexp(1.0, depth) > precision) ++depth;
   return SingularCover(map, depth, true).leaves();
 }
 

@@ -36,6 +36,21 @@ TEST(Constants, PiIntervalsHoldPiAndAreOneUlpWide) {
   expect_one_ulp_enclosure(thom::half_pi_interval(), pi_times_pow2(-1), "half_pi_interval");
 }
 
+// The doubles kPi, kPiUp, kTwoPi, kTwoPiUp are the bounds of the enclosures, and kPi and
+// kTwoPi the doubles nearest π and 2π (the literals 3.141592653589793 and
+// 6.283185307179586 they replace in the code).
+TEST(Constants, PiDoublesAreTheEnclosuresBounds) {
+  EXPECT_EQ(thom::kPi, thom::lo(thom::pi_interval()));
+  EXPECT_EQ(thom::kPiUp, thom::hi(thom::pi_interval()));
+  EXPECT_EQ(thom::kTwoPi, thom::lo(thom::two_pi_interval()));
+  EXPECT_EQ(thom::kTwoPiUp, thom::hi(thom::two_pi_interval()));
+  EXPECT_EQ(thom::kPi, 3.141592653589793);
+  EXPECT_EQ(thom::kPiUp, 3.1415926535897936);
+  EXPECT_EQ(thom::kTwoPi, 6.283185307179586);
+  EXPECT_EQ(thom::kTwoPi, 2 * thom::kPi);
+  EXPECT_EQ(thom::kPi, std::acos(-1.0));  // the nearest double
+}
+
 // k·P1 and k·P2 are exact in double for |k| < 2^27 only if P1 and P2 have ≤ 26 bits.
 TEST(Constants, CodyWaiteChunksAreShort) {
   const Mp p1(thom::kHalfPiChunk1, 53), p2(thom::kHalfPiChunk2, 53);
