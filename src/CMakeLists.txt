@@ -16,13 +16,13 @@ add_library(thom_core STATIC
   search/ball_domain.cpp
   search/case_analysis.cpp
   search/cusp_search.cpp
-  search/regularity_search.cpp
+  search/cusp_continuation.cpp
   search/internal_motion.cpp
   search/joint_domain.cpp
   search/line_roots.cpp
   search/continuation_branch.cpp
   search/node_search.cpp
-  search/node_regularity.cpp
+  search/node_continuation.cpp
   search/pair_search.cpp
   search/pair_test.cpp
   search/singular_cover.cpp

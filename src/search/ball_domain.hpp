@@ -14,7 +14,7 @@ struct BallDomain {
 
   static Box<4> box() { return box_covering(kCovered); }
   /// The same domain for every pair within max-norm distance d (the continuation
-  /// searches cover more of the pairs with the ball system: node_regularity.hpp).
+  /// searches cover more of the pairs with the ball system: node_continuation.hpp).
   static Box<4> box_covering(double d);
   /// Largest |x+ − x−| component kept: π + margin.
   static double max_difference();

@@ -6,11 +6,11 @@
 
 #include "search/ball_domain.hpp"
 #include "search/branch_and_bound.hpp"
+#include "search/cusp_continuation.hpp"
 #include "search/cusp_search.hpp"
-#include "search/node_regularity.hpp"
+#include "search/node_continuation.hpp"
 #include "search/node_search.hpp"
 #include "search/pair_search.hpp"
-#include "search/regularity_search.hpp"
 
 namespace thom {
 
@@ -93,8 +93,8 @@ std::vector<WorkItem> CaseAnalysis::initial_items(std::int32_t cell, std::uint64
     if (by_continuation()) {
       boxes.clear();
       const int c = settings_.cusp_split;
-      split_grid<4>(RegularityProblem::whole(j, parameters(), *swept_), {c, c, 1, 1}, boxes);
-      add_all(SearchKind::Regular, boxes);
+      split_grid<4>(CuspContinuationProblem::whole(j, parameters(), *swept_), {c, c, 1, 1}, boxes);
+      add_all(SearchKind::CuspContinuation, boxes);
     }
   }
   if (settings_.search_nodes) {
@@ -108,11 +108,11 @@ std::vector<WorkItem> CaseAnalysis::initial_items(std::int32_t cell, std::uint64
       boxes.clear();
       split_grid<6>(with_parameters(BallDomain::box_covering(kBallCoverage), parameters(), *swept_),
                     {ball_parts[0], ball_parts[1], ball_parts[2], ball_parts[3], 1, 1}, boxes);
-      add_all(SearchKind::NodeRegular, boxes);
+      add_all(SearchKind::BallContinuation, boxes);
       boxes.clear();
       split_grid<6>(with_parameters(Box<4>(j(0), j(1), j(0), j(1)), parameters(), *swept_), {n, n, n, n, 1, 1},
                     boxes);
-      add_all(SearchKind::PairRegular, ordered(boxes));
+      add_all(SearchKind::PairContinuation, ordered(boxes));
     }
   }
   if (collision_)
@@ -133,7 +133,7 @@ void collect(const CuspProblem& p, ItemResult& r) {
   r.cusps = p.cusps;
   r.cusp_undecided = p.undecided;
 }
-void collect(const RegularityProblem& p, ItemResult& r) { r.cusp_undecided = p.undecided; }
+void collect(const CuspContinuationProblem& p, ItemResult& r) { r.cusp_undecided = p.undecided; }
 void collect(const NodeProblem& p, ItemResult& r) {
   r.ball_roots = p.roots;
   r.node_undecided = p.undecided;
@@ -142,16 +142,16 @@ void collect(const PairProblem& p, ItemResult& r) {
   r.pair_roots = p.roots;
   r.pair_undecided = p.undecided;
 }
-void collect(const BallRegularityProblem& p, ItemResult& r) { r.node_undecided = p.undecided; }
-void collect(const PairRegularityProblem& p, ItemResult& r) { r.pair_undecided = p.undecided; }
+void collect(const BallContinuationProblem& p, ItemResult& r) { r.node_undecided = p.undecided; }
+void collect(const PairContinuationProblem& p, ItemResult& r) { r.pair_undecided = p.undecided; }
 void collect(const PavingProblem& p, ItemResult& r) { r.paving = p.boxes; }
 void forget(PavingProblem& p) { p.boxes.clear(); }
 void forget(CuspProblem& p) { p.cusps.clear(), p.undecided.clear(); }
-void forget(RegularityProblem& p) { p.undecided.clear(); }
+void forget(CuspContinuationProblem& p) { p.undecided.clear(); }
 void forget(NodeProblem& p) { p.roots.clear(), p.undecided.clear(); }
 void forget(PairProblem& p) { p.roots.clear(), p.undecided.clear(); }
-void forget(BallRegularityProblem& p) { p.undecided.clear(); }
-void forget(PairRegularityProblem& p) { p.undecided.clear(); }
+void forget(BallContinuationProblem& p) { p.undecided.clear(); }
+void forget(PairContinuationProblem& p) { p.undecided.clear(); }
 }  // namespace
 
 struct ItemRunner::Search {
@@ -232,16 +232,16 @@ ItemRunner::ItemRunner(const CaseAnalysis& a, const WorkItem& item) : item_(item
     case SearchKind::Pair:
       search_ = searcher<PairProblem>(item, point.pair, point.readings, point.cover, a.domain(), s);
       break;
-    case SearchKind::Regular:
+    case SearchKind::CuspContinuation:
       continuation();
-      search_ = searcher<RegularityProblem>(item, a.cusp_system(), a.parameters(), a.swept(), precision,
+      search_ = searcher<CuspContinuationProblem>(item, a.cusp_system(), a.parameters(), a.swept(), precision,
                                             a.settings().search_nodes);
       break;
-    case SearchKind::NodeRegular:
-      search_ = searcher<BallRegularityProblem>(item, continuation(), a.parameters(), a.swept(), precision);
+    case SearchKind::BallContinuation:
+      search_ = searcher<BallContinuationProblem>(item, continuation(), a.parameters(), a.swept(), precision);
       break;
-    case SearchKind::PairRegular:
-      search_ = searcher<PairRegularityProblem>(item, continuation(), a.parameters(), a.swept(), precision);
+    case SearchKind::PairContinuation:
+      search_ = searcher<PairContinuationProblem>(item, continuation(), a.parameters(), a.swept(), precision);
       break;
     case SearchKind::Collision: {
       const CollisionAnalysis* c = a.collision();

@@ -52,8 +52,8 @@ class CaseAnalysis {
   /// The collision paving of the case, when the settings ask for one (else null).
   const CollisionAnalysis* collision() const { return collision_.get(); }
 
-  /// Counts of this parameter box by continuation (regularity_search.hpp for cusps,
-  /// node_regularity.hpp for nodes): when the box has one or two wide parameters, no
+  /// Counts of this parameter box by continuation (cusp_continuation.hpp for cusps,
+  /// node_continuation.hpp for nodes): when the box has one or two wide parameters, no
   /// band set aside for internal motion, J is the whole torus and cusps are asked for.
   /// The point searches then run on the centre manipulator, and the continuation items
   /// prove that its counts hold for the whole box.

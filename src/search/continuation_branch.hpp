@@ -1,4 +1,4 @@
-// What the continuation searches (regularity_search.hpp, node_regularity.hpp) share.
+// What the continuation searches (cusp_continuation.hpp, node_continuation.hpp) share.
 // Their boxes are (x, q): x the N variables of a square system, q the one or two wide
 // parameters of the cell (q2 = [0, 0] with one). A box that no test settles is
 // contracted by interval Newton over its parameter sub-box (no root for any of its

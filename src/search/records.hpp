@@ -39,7 +39,7 @@ enum class Undecided : int {
   Degenerate = 1,    // a root was certified but its nature (cusp? node?) is undecided
   Boundary = 2,      // a certified root on the border of J or of a band
   Bifurcation = 3,   // for some parameter of the box a root may be singular or on the
-                     // border of J here: the count may change (regularity_search.hpp)
+                     // border of J here: the count may change (cusp_continuation.hpp)
   InternalMotion = 4,  // a root on or near an internal-motion line that is not proved to
                        // lie on it, or a band around a possible line that was set aside
                        // unsearched (internal_motion.hpp)

@@ -13,7 +13,7 @@
 namespace thom {
 
 void CaseCollector::add(const ItemResult& r) {
-  if (r.kind == SearchKind::Cusp || r.kind == SearchKind::Regular) {
+  if (r.kind == SearchKind::Cusp || r.kind == SearchKind::CuspContinuation) {
     cusps.insert(cusps.end(), r.cusps.begin(), r.cusps.end());
     cusp_undecided.insert(cusp_undecided.end(), r.cusp_undecided.begin(), r.cusp_undecided.end());
     cusp_stats += r.stats;

@@ -22,7 +22,7 @@ struct CaseReport {
   bool cusps_searched = false, nodes_searched = false;
   bool cusps_at_centre = false;  // by continuation: the count holds for the whole box, the
                                  // cusp boxes are those of its centre manipulator
-  bool nodes_at_centre = false;  // the same for the nodes (node_regularity.hpp)
+  bool nodes_at_centre = false;  // the same for the nodes (node_continuation.hpp)
 
   /// Counts hold for every parameter of the box: nothing left undecided.
   bool cusps_proved() const { return cusps_searched && cusp_undecided.empty(); }

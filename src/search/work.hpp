@@ -13,13 +13,23 @@
 namespace thom {
 
 /// Cusp: joint boxes, cusp system. Node: ball boxes near the diagonal, ball system.
-/// Pair: pairs of joint boxes far from the diagonal, system (3). Regular: boxes
+/// Pair: pairs of joint boxes far from the diagonal, system (3). CuspContinuation: boxes
 /// (θ2, θ3, q1, q2) of J × P where the cusp system must be regular (cusp counts over a
-/// parameter box by continuation, regularity_search.hpp). NodeRegular, PairRegular:
-/// boxes (ball or pair coordinates, q1, q2) where the ball system and system (3) must
-/// be regular (node counts by continuation, node_regularity.hpp). Collision: boxes of the
-/// collision paving, (θ1, θ2, θ3) and their inherited state (collision/paving.hpp).
-enum class SearchKind : int { Cusp = 0, Node = 1, Pair = 2, Regular = 3, NodeRegular = 4, PairRegular = 5, Collision = 6 };
+/// parameter box by continuation, cusp_continuation.hpp). BallContinuation,
+/// PairContinuation: boxes (ball or pair coordinates, q1, q2) where the ball system and
+/// system (3) must be regular (node counts by continuation, node_continuation.hpp).
+/// Collision: boxes of the collision paving, (θ1, θ2, θ3) and their inherited state
+/// (collision/paving.hpp). src/DESIGN.md §Work items. The values are stored in
+/// checkpoints (io/FORMAT.md): never renumber them.
+enum class SearchKind : int {
+  Cusp = 0,
+  Node = 1,
+  Pair = 2,
+  CuspContinuation = 3,
+  BallContinuation = 4,
+  PairContinuation = 5,
+  Collision = 6
+};
 constexpr int kLastSearchKind = 6;
 
 /// A box of up to kFlatDims dimensions as (lo, hi) pairs (unused ones zero).

@@ -1,4 +1,4 @@
-// Cusp counts over parameter boxes by continuation (src/search/regularity_search.hpp),
+// Cusp counts over parameter boxes by continuation (src/search/cusp_continuation.hpp),
 // against the oracle's census (tests/reference: singular curves traced in MPFR, no
 // interval analysis). A cell proved by continuation must have its count at every
 // manipulator the test draws inside it, corners included, and its cusp boxes must hold
@@ -36,7 +36,7 @@ reference::CensusOptions torus_census() {
 struct Cell {
   std::string name, d2, r2, d3_lo, d3_hi, d4_lo, d4_hi;
   std::string r3 = "0";
-  double precision = 1e-2;  // of the regularity search
+  double precision = 1e-2;  // of the continuation search
 };
 // Printed by GoogleTest (test logs, test lists): the name, not the struct's bytes.
 void PrintTo(const Cell& c, std::ostream* os) { *os << c.name; }

@@ -1,9 +1,10 @@
-// Node counts over a parameter box by continuation (continues regularity_search.hpp).
+// Node counts over a parameter box by continuation (continues cusp_continuation.hpp;
+// src/DESIGN.md §Continuation).
 //
 // Let J be the whole torus and P a box of parameters with no band set aside. The nodes
 // of p are the unordered pairs {a ≠ b} of points of {σ = 0} with f(a) = f(b), except the
 // pairs of two points of one internal-motion line (line_roots.hpp). Suppose
-//  (i)   the cusp count is proved by continuation (regularity_search.hpp), with
+//  (i)   the cusp count is proved by continuation (cusp_continuation.hpp), with
 //        {σ = 0} smooth (∇σ ≠ 0 on it) and never tangent to a line, for every p of P;
 //  (ii)  this search covers D × P (D the ball domain: pairs near the diagonal, r ≥ 0)
 //        with boxes each of which holds no root of the ball system B for any p, or has
@@ -54,10 +55,10 @@ struct CellSystems {
 constexpr double kBallCoverage = 1.0;
 
 /// (ii) and (iv) on (m2, m3, r, φ, q1, q2), over BallDomain::box_covering(kBallCoverage).
-class BallRegularityProblem {
+class BallContinuationProblem {
  public:
   using BoxType = Box<6>;
-  BallRegularityProblem(const CellSystems& cell, const Parameters& params, std::array<int, 2> swept,
+  BallContinuationProblem(const CellSystems& cell, const Parameters& params, std::array<int, 2> swept,
                         double precision);
   static Box<6> whole(const Box<4>& ball_domain, const Parameters& cell, std::array<int, 2> swept);
   void process(const Box<6>& b, std::vector<Box<6>>& children, SearchStats& stats);
@@ -71,10 +72,10 @@ class BallRegularityProblem {
 };
 
 /// (iii) and (iv) on (θ2, θ3 of a, θ2, θ3 of b, q1, q2).
-class PairRegularityProblem {
+class PairContinuationProblem {
  public:
   using BoxType = Box<6>;
-  PairRegularityProblem(const CellSystems& cell, const Parameters& params, std::array<int, 2> swept,
+  PairContinuationProblem(const CellSystems& cell, const Parameters& params, std::array<int, 2> swept,
                         double precision);
   void process(const Box<6>& b, std::vector<Box<6>>& children, SearchStats& stats);
   std::vector<UndecidedBox<4>> undecided;  // pair boxes

@@ -1,4 +1,4 @@
-#include "search/node_regularity.hpp"
+#include "search/node_continuation.hpp"
 
 #include "search/ball_domain.hpp"
 #include "search/continuation_branch.hpp"
@@ -17,15 +17,15 @@ Box<6> with_parameters(const Box<4>& x, const Parameters& cell, std::array<int, 
   return b;
 }
 
-BallRegularityProblem::BallRegularityProblem(const CellSystems& cell, const Parameters& params,
+BallContinuationProblem::BallContinuationProblem(const CellSystems& cell, const Parameters& params,
                                              std::array<int, 2> swept, double precision)
     : cell_(cell), params_(params), swept_(swept), precision_(precision) {}
 
-Box<6> BallRegularityProblem::whole(const Box<4>& ball_domain, const Parameters& cell, std::array<int, 2> swept) {
+Box<6> BallContinuationProblem::whole(const Box<4>& ball_domain, const Parameters& cell, std::array<int, 2> swept) {
   return with_parameters(ball_domain, cell, swept);
 }
 
-void BallRegularityProblem::process(const Box<6>& b, std::vector<Box<6>>& children, SearchStats& stats) {
+void BallContinuationProblem::process(const Box<6>& b, std::vector<Box<6>>& children, SearchStats& stats) {
   const Parameters p = parameters_at(params_, swept_, b);
   const Deviations dev = cell_.readings.deviations(p);
   const Box<4> x = variables_of<4>(b);
@@ -51,11 +51,11 @@ void BallRegularityProblem::process(const Box<6>& b, std::vector<Box<6>>& childr
   contract_or_bisect<4>(sys, b, jac, precision_, children, undecided, stats);
 }
 
-PairRegularityProblem::PairRegularityProblem(const CellSystems& cell, const Parameters& params,
+PairContinuationProblem::PairContinuationProblem(const CellSystems& cell, const Parameters& params,
                                              std::array<int, 2> swept, double precision)
     : cell_(cell), params_(params), swept_(swept), precision_(precision) {}
 
-void PairRegularityProblem::process(const Box<6>& b, std::vector<Box<6>>& children, SearchStats& stats) {
+void PairContinuationProblem::process(const Box<6>& b, std::vector<Box<6>>& children, SearchStats& stats) {
   const Parameters p = parameters_at(params_, swept_, b);
   const Deviations dev = cell_.readings.deviations(p);
   const Box<4> x = variables_of<4>(b);

@@ -1,4 +1,4 @@
-// Cusp counts over a parameter box by continuation (the discriminant argument).
+// Cusp counts over a parameter box by continuation (src/DESIGN.md §Continuation).
 //
 // Let J be the whole torus (no border) and P a box of parameters, with no band set aside
 // for internal motion. The cusps of p are the roots of the cusp system F(θ, p) = Df·w
@@ -44,14 +44,14 @@ bool wide_parameter(const Interval& x);
 /// (q2 = −1 when one); nothing for a (nearly) point box or for more than two.
 std::optional<std::array<int, 2>> interval_parameters(const Parameters& p);
 
-class RegularityProblem {
+class CuspContinuationProblem {
  public:
   using BoxType = Box<4>;  // (θ2, θ3, q1, q2); q2 = [0, 0] when there is one parameter
 
   /// `cell_system` is the cusp system of the whole parameter box `cell`. With
-  /// `smooth_singular_set` (node counts by continuation, node_regularity.hpp) it also
+  /// `smooth_singular_set` (node counts by continuation, node_continuation.hpp) it also
   /// proves {σ = 0} smooth (no root of F with w = 0 on it) and never tangent to a line.
-  RegularityProblem(const CuspSystem& cell_system, const Parameters& cell, std::array<int, 2> swept,
+  CuspContinuationProblem(const CuspSystem& cell_system, const Parameters& cell, std::array<int, 2> swept,
                     double precision, bool smooth_singular_set = false);
 
   /// The box J × P the search starts from.
