@@ -17,9 +17,10 @@
 namespace thom {
 
 /// Parameter widths count this much against variable widths when choosing the
-/// coordinate to bisect and at the precision. Measured on 0.1 × 0.1 cells of the (d3, d4)
-/// chart at r2 = 0.5 (cusps): 0.4 proves the same cells as 1 with 2-5× fewer boxes; 0.2
-/// and 0.1 prove fewer, 3 costs 3-4× more.
+/// coordinate to bisect and at the precision. A tuning constant: it changes how many
+/// boxes a proof takes and which cells are proved at a given precision, never what a
+/// proof shows. Below 1 the variables are cut first; much lower, and parameter boxes
+/// reach the precision while still too wide to be proved.
 constexpr double kParameterWeight = 0.4;
 
 /// Every matrix of `a` is nonsingular: with Y the Newton preconditioner (any nonsingular
