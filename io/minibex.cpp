@@ -68,7 +68,7 @@ struct Scalar {
   }
 };
 
-// The pair x± = m ± √r·u by its symmetric and antisymmetric parts (ALGORITHM.md §3):
+// The pair x± = m ± √r·u by its symmetric and antisymmetric parts (src/DESIGN.md §Ball system):
 // g(x±) = Σg ± √r·Δg, hence Σ(gh) = ΣgΣh + r·ΔgΔh and Δ(gh) = ΣgΔh + ΔgΣh, exactly.
 struct Pair {
   struct T {
@@ -210,7 +210,7 @@ Parameters exported_parameters(const JobConfig& c) {
 
 std::string header(const JobConfig& c, const char* what) {
   std::string s = "// " + std::string(what) + " of " + c.path + ", written by thom_mpi --export-minibex.\n";
-  s += "// Solve with: ibexsolve FILE.mbx   (see io/minibex.hpp and ALGORITHM.md).\n";
+  s += "// Solve with: ibexsolve FILE.mbx   (see io/minibex.hpp and src/DESIGN.md of thom).\n";
   if (c.sweep.active()) s += "// Swept parameters are given their whole sweep range.\n";
   return s;
 }
@@ -277,7 +277,7 @@ std::string minibex_cusp_system(const JobConfig& c) {
 
   std::string s = header(c, "Cusp system (paper eq. 2) Df.w = 0, w = (-dsigma/dtheta3, dsigma/dtheta2),");
   s += "// sigma = det Df, or det Df / (d3 + d4 cos theta3) when r3 = beta3 = 0. Roots with w = 0\n"
-       "// or Df = 0 are not cusps (ALGORITHM.md section 2).\n";
+       "// or Df = 0 are not cusps (src/DESIGN.md of thom, Cusp system).\n";
   s += constants(p);
   s += "\nVariables\n  theta2 in " + interval_text(c.search.theta2) + ";\n  theta3 in " +
        interval_text(c.search.theta3) + ";\n";
@@ -328,10 +328,11 @@ std::string minibex_ball_system(const JobConfig& c) {
   const auto sig = sigma(pair, n, KinematicMap(p).det_factors(), P0, P2, P3, L2[0], L2[1]);
   const auto f1 = pair.add(pair.mul(P0[0], P0[0]), pair.mul(P0[1], P0[1]));
 
-  std::string s = header(c, "Ball system (ALGORITHM.md section 3) (Delta f1, Delta f2, Sigma sigma, Delta sigma) = 0");
+  std::string s = header(c, "Ball system (Delta f1, Delta f2, Sigma sigma, Delta sigma) = 0");
   s += "// in (m2, m3, r, phi): the pair x+- = m +- sqrt(r) (cos phi, sin phi). Roots with r > 0 are\n"
        "// nodes (keep those with both points in the joint box J), r = 0 cusps, r < 0 no real pair.\n"
-       "// Roots on the seams (phi = 0 ~ pi, m +- 2 pi) are the same node found twice.\n";
+       "// Roots on the seams (phi = 0 ~ pi, m +- 2 pi) are the same node found twice\n"
+       "// (src/DESIGN.md of thom, Ball system).\n";
   s += "// J = " + interval_text(c.search.theta2) + " x " + interval_text(c.search.theta3) + "\n";
   s += constants(p) + "  rest = [-1e-20, 1e-20];\n";
   const Box<4> d = BallDomain::box();

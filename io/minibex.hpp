@@ -1,8 +1,9 @@
 // Minibex export (the input language of Ibex's ibexsolve) of the two square systems thom
 // solves, so that a user can cross-check thom with Ibex:
-//   - the cusp system (ALGORITHM.md §2, paper eq. 2): Df·w = 0, w = (−∂σ/∂θ3, ∂σ/∂θ2),
-//     over the joint box J of the config;
-//   - the ball system (§3): (Δf1, Δf2, Σσ, Δσ) = 0 in (m2, m3, r, φ) over BallDomain.
+//   - the cusp system (src/DESIGN.md §Cusp system, paper eq. 2): Df·w = 0,
+//     w = (−∂σ/∂θ3, ∂σ/∂θ2), over the joint box J of the config;
+//   - the ball system (src/DESIGN.md §Ball system): (Δf1, Δf2, Σσ, Δσ) = 0 in
+//     (m2, m3, r, φ) over BallDomain.
 // The expressions follow the kinematic chain of model/kinematic_map.cpp, with the
 // manipulator parameters as Minibex constants (intervals when they are not doubles).
 #pragma once

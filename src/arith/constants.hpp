@@ -1,5 +1,5 @@
 // Tight enclosures of the constants the angle arithmetic needs (checked against MPFR
-// in tests/unit/test_trig.cpp).
+// in tests/arith/test_constants.cpp; src/DESIGN.md §Arithmetic).
 #pragma once
 
 #include "arith/interval.hpp"

@@ -4,6 +4,7 @@
 // with p̃ the box centre and e an interval enclosing every higher-order term. Plain
 // intervals would forget that d4·d4 − d4·d4 = 0; this keeps the correlations, so a
 // quantity over a parameter box of width w is as wide as its true variation, plus O(w²).
+// src/DESIGN.md §Arithmetic, §Parameter boxes.
 #pragma once
 
 #include <array>

@@ -1,4 +1,4 @@
-// The entire functions of the ball system (ALGORITHM.md §3):
+// The entire functions of the ball system (src/DESIGN.md §Ball system):
 //   C(t) = cos √t,        continued by cosh √−t for t < 0,
 //   S(t) = sin √t / √t,   continued by sinh √−t / √−t,
 //   S'(t) = (C − S)/(2t), and C'(t) = −S(t)/2.

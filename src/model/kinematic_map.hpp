@@ -1,5 +1,6 @@
 // The kinematic map f = (ρ², z) of a 3R manipulator on (θ2, θ3), with the derivatives
-// the searches need, all as exact trigonometric polynomials.
+// the searches need, all as exact trigonometric polynomials (src/DESIGN.md §Model,
+// §Singular set).
 #pragma once
 
 #include <array>

@@ -1,4 +1,4 @@
-// Geometric parameters of a 3R manipulator (modified Denavit–Hartenberg, ALGORITHM.md §1),
+// Geometric parameters of a 3R manipulator (modified Denavit–Hartenberg, src/DESIGN.md §Model),
 // each an interval: a point manipulator is a box of zero width.
 #pragma once
 

@@ -1,4 +1,4 @@
-// Interval Newton operators (ALGORITHM.md §4): Krawczyk and Hansen–Sengupta, both
+// Interval Newton operators (src/DESIGN.md §Interval Newton): Krawczyk and Hansen–Sengupta, both
 // preconditioned by the inverse of the midpoint Jacobian.
 //   N(X) ⊂ int X  ⇒  X holds exactly one root (for every parameter of the box);
 //   N(X) ∩ X = ∅  ⇒  X holds none;  otherwise every root of X lies in X ∩ N(X).

@@ -1,7 +1,8 @@
 // The 4-D domain of the ball system that parameterises unordered pairs of the torus
-// near the diagonal: m ∈ [−π, π]², φ ∈ [0, π], r ∈ [−r0, r_near] (ALGORITHM.md §3; the
-// pairs farther apart are searched by PairProblem). Every side is widened by a margin so
-// that roots on a seam are interior to some box; roots found twice are merged afterwards.
+// near the diagonal: m ∈ [−π, π]², φ ∈ [0, π], r ∈ [−r0, r_near] (src/DESIGN.md
+// §Ball system; the pairs farther apart are searched by PairProblem). Every side is
+// widened by a margin so that roots on a seam are interior to some box; roots found
+// twice are merged afterwards.
 #pragma once
 
 #include "arith/box.hpp"

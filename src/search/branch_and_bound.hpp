@@ -1,6 +1,7 @@
 // The serial branch and bound: a stack of boxes, each processed by the problem into
 // children or a conclusion. It knows nothing of the problem nor of any parallel layer;
 // a parallel driver runs it in slices and may take boxes off the bottom of its stack.
+// src/DESIGN.md §Branch and bound; the drivers: mpi/PROTOCOL.md.
 #pragma once
 
 #include <cstddef>

@@ -1,6 +1,7 @@
 // One manipulator (or parameter box): its systems, its internal motion, how its search
 // domains split into work items, and the serial search of one item. A parallel driver
 // distributes the items; `resolve` turns the collected results into the answer.
+// src/DESIGN.md §Work items.
 #pragma once
 
 #include <array>

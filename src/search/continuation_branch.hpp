@@ -4,7 +4,7 @@
 // contracted by interval Newton over its parameter sub-box (no root for any of its
 // parameters outside N(x)), or bisected — parameters weighted against the variables —
 // and reported at the precision: there, for some parameter, a root may be singular and
-// the count may change (Undecided::Bifurcation).
+// the count may change (Undecided::Bifurcation). src/DESIGN.md §Continuation.
 #pragma once
 
 #include <vector>

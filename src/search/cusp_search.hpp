@@ -1,7 +1,7 @@
 // Branch and bound for cusps on joint boxes: exclusion by σ and by the cusp system,
 // interval Newton, and the checks of paper §4.2.1 on every root (σ may vanish, w ≠ 0,
 // Df ≠ 0, and off the internal-motion lines: line_roots.hpp) before anything is called
-// a cusp.
+// a cusp. src/DESIGN.md §Cusp system.
 #pragma once
 
 #include <vector>

@@ -1,4 +1,4 @@
-// Internal motion: the tip on joint axis 2, p_x(θ3) = p_y(θ3) = 0 (ALGORITHM.md §2).
+// Internal motion: the tip on joint axis 2, p_x(θ3) = p_y(θ3) = 0 (src/DESIGN.md §Internal motion).
 // Each such θ3 is a whole line of joint space mapped to one workspace point; det Df and
 // the cusp system vanish all along it.
 //

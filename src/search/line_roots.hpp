@@ -11,7 +11,8 @@
 // reported (Undecided::InternalMotion); a pair root is a node unless its two points may
 // lie on one line, and then it is proved so or reported. (A node may have one point on
 // a line, where the line crosses {σ = 0}: its points are distinct singular points with
-// one image; only the pairs inside one line are degenerate.)
+// one image; only the pairs inside one line are degenerate.) src/DESIGN.md
+// §Internal motion.
 #pragma once
 
 #include <optional>

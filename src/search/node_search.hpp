@@ -1,6 +1,7 @@
 // Branch and bound for nodes (and cusps) on the ball system. Cheap tests on the two
 // joint boxes x± come first (pair difference within the domain, J, bands, σ(x±) ∋ 0,
 // f(x+) ∩ f(x−) ≠ ∅), then the ball system itself, then interval Newton.
+// src/DESIGN.md §Ball system.
 #pragma once
 
 #include <vector>

@@ -2,6 +2,7 @@
 // system (3). There the two points are separated, the system is regular, and the tests
 // on each point (σ(a) ∋ 0, σ(b) ∋ 0, f(a) ∩ f(b) ≠ ∅) are as tight as on a single joint
 // box. Pairs closer than `near` on the torus are left to the ball system.
+// src/DESIGN.md §Pair system.
 #pragma once
 
 #include <vector>

@@ -1,6 +1,7 @@
 // The cheap test both node searches apply to the two joint boxes of a candidate pair:
 // each must meet the singular set, and their singular parts must have overlapping
 // images. The covering answers for large boxes; small boxes are evaluated directly.
+// src/DESIGN.md §Singular-set cover.
 #pragma once
 
 #include "arith/box.hpp"

@@ -1,6 +1,7 @@
 // What the searches report. Every certified root carries two boxes: `unique`, in which
 // interval Newton proved exactly one root (for every parameter of the box), and `tight`,
-// a much smaller box inside it that still contains the root.
+// a much smaller box inside it that still contains the root. The reasons a box is left
+// undecided: src/DESIGN.md §Undecided boxes.
 #pragma once
 
 #include <vector>

@@ -1,6 +1,7 @@
 // From the raw results of all work items of one case to its answer: cusps found twice
 // (across item borders) merged, ball roots at r = 0 matched with certified cusps, node
 // pairs found in several lifts merged, everything filtered by J and the bands.
+// src/DESIGN.md §Resolution.
 #pragma once
 
 #include <vector>

@@ -4,7 +4,8 @@
 //   - if no kept leaf meets B, B holds no singular point;
 //   - f(S ∩ B) lies in the hull of the images of the kept nodes that meet B,
 // which is far tighter than f(B) when B is large. Both node searches use it as their
-// first test, and its leaves are the /singular_set of the output.
+// first test, and its leaves are the /singular_set of the output. src/DESIGN.md
+// §Singular-set cover.
 #pragma once
 
 #include <optional>
@@ -26,8 +27,8 @@ class SingularCover {
     bool touches = false;  // some kept cell meets the box
     Box<2> image;          // valid when touches: encloses f(S ∩ box)
   };
-  /// For a box of any lift of the torus (angles taken modulo 2π). Nodes no smaller than
-  /// a quarter of the box are used whole (a superset: still an enclosure).
+  /// For a box of any lift of the torus (angles taken modulo 2π). Nodes inside the box,
+  /// or no larger than a quarter of it, are used whole (a superset: still an enclosure).
   Query query(const Box<2>& box) const;
 
   /// The kept leaves and their images.

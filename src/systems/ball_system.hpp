@@ -1,4 +1,4 @@
-// The ball system (ALGORITHM.md §3). A pair of joint points is written
+// The ball system (src/DESIGN.md §Ball system). A pair of joint points is written
 //   x± = m ± √r·u,  u = (cos φ, sin φ),
 // and Σg = (g(x+) + g(x−))/2, Δg = (g(x+) − g(x−))/(2√r). Then
 //   B(m, r, φ) = (Δf1, Δf2, Σσ, Δσ) = 0

@@ -1,6 +1,7 @@
 // The cusp system (paper eq. 2): Df(θ)·w(θ) = 0 with w = (−∂σ/∂θ3, ∂σ/∂θ2), i.e. the
 // kernel of Df is tangent to the singular set {σ = 0}. Its roots with w ≠ 0 and
 // Df ≠ 0 are exactly the cusps (in joint space); where w = 0 it has other roots.
+// src/DESIGN.md §Cusp system.
 #pragma once
 
 #include "model/kinematic_map.hpp"

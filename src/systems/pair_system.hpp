@@ -3,6 +3,7 @@
 // Singular on the diagonal a = b but regular at a node pair: thom searches the pairs far
 // from the diagonal with it (the ball system takes the pairs near it), and uses it to
 // prove that two certified node boxes (from different lifts of the torus) are one node.
+// src/DESIGN.md §Pair system.
 #pragma once
 
 #include <optional>

@@ -22,7 +22,7 @@ import numpy as np
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import oracle  # noqa: E402
 
-# Table 1 of the paper (ALGORITHM.md §6): cusps, nodes (None: not asserted), motion lines.
+# Table 1 of the paper (src/DESIGN.md §Paper cases): cusps, nodes (None: not asserted), motion lines.
 # Case c (nodes "not obtained" in the paper) is case a's box: thom proves its 0 nodes.
 TABLE1 = {"a": (4, 0, 0), "b": (4, 0, 0), "c": (4, 0, 0), "d": (0, 0, 0), "e": (4, 2, 0), "f": (0, 2, 2)}
 # (name, launcher prefix): serial without mpirun, then 1 to 4 ranks under mpiexec.

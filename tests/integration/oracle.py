@@ -1,6 +1,6 @@
 """An independent high-precision oracle for 3R cusps, nodes and internal motion.
 
-It shares nothing with thom's C++ code: the chain of ALGORITHM.md §1 is built here with
+It shares nothing with thom's C++ code: the chain of src/DESIGN.md §Model is built here with
 sympy, differentiated symbolically, and the square systems are solved by mpmath's Newton
 at 50 digits from a starting point (the midpoint of a box thom reports). A box is sound
 when the root Newton converges to lies inside it.

@@ -1,5 +1,5 @@
 // The tip of a 3R manipulator by composing the modified Denavit–Hartenberg chain of
-// ALGORITHM.md §1 literally, one elementary motion at a time (θ1 = 0):
+// src/DESIGN.md §Model literally, one elementary motion at a time (θ1 = 0):
 //   P = RotX(α2) TransX(d2) RotZ(θ2) TransZ(−r2) RotX(α3) TransX(d3) RotZ(θ3) TransZ(r3)·(d4,0,0)
 // with α2 = π/2 − β2, α3 = −π/2 + β3. S is a scalar or a Taylor series in (θ2, θ3).
 #pragma once

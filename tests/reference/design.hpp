@@ -1,5 +1,5 @@
 // A point manipulator as the user writes it: seven decimal strings (modified
-// Denavit–Hartenberg, ALGORITHM.md §1), and their values in a number type T.
+// Denavit–Hartenberg, src/DESIGN.md §Model), and their values in a number type T.
 #pragma once
 
 #include <string>

@@ -50,7 +50,7 @@ TEST(Model, OrthogonalMapIsThePapersFormula) {
         f1 = map.f(0).at(t2, t3);
         f2 = map.f(1).at(t2, t3);
       }
-      // ALGORITHM.md §1, in MPFR at the exact double angles.
+      // src/DESIGN.md §Model, in MPFR at the exact double angles.
       const Real c2 = cos(Real(t2)), s2 = sin(Real(t2)), c3 = cos(Real(t3)), s3 = sin(Real(t3));
       const Real a = c2 * (p.d4 * c3 + p.d3) + p.d2 - p.r3 * s2, b = p.d4 * s3 + p.r2;
       const Real rho2 = a * a + b * b, z = s2 * (p.d4 * c3 + p.d3) + p.r3 * c2;
