@@ -19,7 +19,8 @@ function(thom_add_gtest name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES)
 endfunction()
 
-foreach(area arith io driver reference random solver collision analysis slurm integration fuzz bench)
+foreach(area arith newton search io driver reference random solver collision analysis slurm integration fuzz
+             bench)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
     add_subdirectory(${area})
   endif()
