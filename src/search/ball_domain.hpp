@@ -1,7 +1,8 @@
 // The 4-D domain of the ball system that parameterises unordered pairs of the torus
-// near the diagonal: m ∈ [−π, π]², φ ∈ [0, π], r ∈ [−r0, r_near] (ALGORITHM.md §3; the
-// pairs farther apart are searched by PairProblem). Every side is widened by a margin so
-// that roots on a seam are interior to some box; roots found twice are merged afterwards.
+// near the diagonal: m ∈ [−π, π]², φ ∈ [0, π], r ∈ [−r0, r_near] (src/DESIGN.md
+// §Ball system; the pairs farther apart are searched by PairProblem). Every side is
+// widened by a margin so that roots on a seam are interior to some box; roots found
+// twice are merged afterwards.
 #pragma once
 
 #include "arith/box.hpp"
@@ -14,7 +15,7 @@ struct BallDomain {
 
   static Box<4> box() { return box_covering(kCovered); }
   /// The same domain for every pair within max-norm distance d (the continuation
-  /// searches cover more of the pairs with the ball system: node_regularity.hpp).
+  /// searches cover more of the pairs with the ball system: node_continuation.hpp).
   static Box<4> box_covering(double d);
   /// Largest |x+ − x−| component kept: π + margin.
   static double max_difference();
