@@ -41,7 +41,7 @@ std::string config_text(const std::string& kind, int n) {
   std::string t = "[manipulator]\nd2 = 1\nd3 = 1.5\nd4 = 0.7\nr2 = 0.5\n[search]\nnodes = no\n";
   if (kind == "sweep") {
     const int side = std::max(1, static_cast<int>(std::lround(std::sqrt(static_cast<double>(n)))));
-    t += "cusp_precision = 10\n[sweep]\nd3 = [1.45, 1.55] / " + std::to_string(side) +
+    t += "cusp_precision = 6\n[sweep]\nd3 = [1.45, 1.55] / " + std::to_string(side) +
          "\nd4 = [0.65, 0.75] / " + std::to_string((n + side - 1) / side) + "\n";
   }
   return t + "[output]\nflush_seconds = 1000\ncheckpoint_seconds = 1000\n";
