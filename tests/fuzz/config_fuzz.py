@@ -245,12 +245,14 @@ def end_to_end(thom, config, output, digest_of):
     except subprocess.TimeoutExpired:
         signalled, t0 = True, time.time()
         proc.send_signal(signal.SIGTERM)
+        # 5 s; more for the sanitizer build (.ci/sanitizers), several times slower.
+        grace = float(os.environ.get("THOM_SIGTERM_GRACE", "5"))
         try:
-            out, err = proc.communicate(timeout=5.0)
+            out, err = proc.communicate(timeout=grace)
         except subprocess.TimeoutExpired:
             os.killpg(proc.pid, signal.SIGKILL)
             proc.communicate()
-            return [f"still running 5 s after SIGTERM"], "hang"
+            return [f"still running {grace:g} s after SIGTERM"], "hang"
         stop_seconds = time.time() - t0
     code, problems = proc.returncode, []
     for bad in (b"terminate called", b"Sanitizer", b"runtime error", b"Traceback", b"Aborted"):
