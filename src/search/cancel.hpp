@@ -1,8 +1,8 @@
-// Cancellation of long set-up phases (internal-motion lines, singular-set covers, queuing
-// of sweep cells): a signal handler asks, the loops of those phases look every so often
-// and throw Cancelled, which the driver turns into its interrupted ending (checkpoint,
-// exit status 128 + signal). The searches themselves run in slices between which the
-// driver looks itself.
+// Cancellation of long set-up and wrap-up phases (internal-motion lines, singular-set
+// covers, queuing of sweep cells, matching a cell's roots): a signal handler asks, the
+// loops of those phases look every so often and throw Cancelled, which the driver turns
+// into its interrupted ending (checkpoint, exit status 128 + signal). The searches
+// themselves run in slices between which the driver looks itself.
 #pragma once
 
 #include <csignal>

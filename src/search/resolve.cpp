@@ -6,6 +6,7 @@
 #include "arith/constants.hpp"
 #include "arith/sincos.hpp"
 #include "newton/interval_newton.hpp"
+#include "search/cancel.hpp"
 #include "search/ball_domain.hpp"
 #include "search/line_roots.hpp"
 #include "systems/pair_system.hpp"
@@ -78,6 +79,7 @@ constexpr int kRebuildEvery = 3;
 
 bool is_cusp_root_on(const BallRoot& b, const CuspRecord& c, const Parameters& q, const CuspSystem& base,
                      const SearchSettings& s, int depth) {
+  throw_if_cancelled();  // up to 2^12 pieces: seconds over a wide box (cancel.hpp)
   const Box<2> m(b.unique(kM2), b.unique(kM3));
   const CuspSystem::OnSubBox sys(base, q);
   Box<2> t;
@@ -247,6 +249,7 @@ CaseReport CaseCollector::resolve(const CaseAnalysis& analysis) const {
     candidates.push_back(n);
   };
   for (const BallRoot& b : roots) {
+    throw_if_cancelled();
     if (contains_zero(b.tight(kR))) {
       bool matched = false;
       for (std::size_t i = 0; i < rep.cusps.size() && !matched; ++i)
@@ -277,6 +280,7 @@ CaseReport CaseCollector::resolve(const CaseAnalysis& analysis) const {
     return box_less<2>(a.first, b.first);
   });
   for (const NodeRecord& n : candidates) {
+    throw_if_cancelled();
     bool merged = false;
     for (const NodeRecord& k : rep.nodes) {
       if (!might_be_same_node(n, k)) continue;

@@ -240,13 +240,13 @@ def end_to_end(thom, config, output, digest_of):
     proc = subprocess.Popen([thom, config, "-o", output, "--quiet"], stdout=subprocess.PIPE, stderr=subprocess.PIPE,
                             start_new_session=True)
     signalled = False
+    # 5 s; more for the sanitizer build (.ci/sanitizers), several times slower.
+    grace = float(os.environ.get("THOM_SIGTERM_GRACE", "5"))
     try:
         out, err = proc.communicate(timeout=1.0)
     except subprocess.TimeoutExpired:
         signalled, t0 = True, time.time()
         proc.send_signal(signal.SIGTERM)
-        # 5 s; more for the sanitizer build (.ci/sanitizers), several times slower.
-        grace = float(os.environ.get("THOM_SIGTERM_GRACE", "5"))
         try:
             out, err = proc.communicate(timeout=grace)
         except subprocess.TimeoutExpired:
@@ -278,7 +278,8 @@ def end_to_end(thom, config, output, digest_of):
             problems.append("refused, but the output folder changed")
         return problems, "refused"
     expected = "interrupted" if code == 128 + signal.SIGTERM else "complete"
-    if code == 128 + signal.SIGTERM and stop_seconds > 3.0:
+    # Prompt: 3 s in the plain build (grace 5 s), in proportion for the sanitizer build.
+    if code == 128 + signal.SIGTERM and stop_seconds > 0.6 * grace:
         problems.append(f"{stop_seconds:.1f} s to stop after SIGTERM")
     try:
         status, ok = digest_of(output)
