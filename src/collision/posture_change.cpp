@@ -5,7 +5,7 @@
 #include <numeric>
 
 #include "arith/constants.hpp"
-#include "arith/trig.hpp"
+#include "arith/sincos.hpp"
 #include "collision/injectivity.hpp"
 #include "newton/interval_newton.hpp"
 #include "trig/trig_bundle.hpp"
@@ -13,8 +13,6 @@
 namespace thom {
 namespace {
 
-constexpr double kPi = 3.141592653589793;
-constexpr double kTwoPi = 6.283185307179586;
 
 double wrap(double v) {  // into [−π, π)
   const double w = v - kTwoPi * std::floor((v + kPi) / kTwoPi);

@@ -1,23 +1,19 @@
 // The branching step the searches share once a box passed their cheap exclusion tests:
-// one interval Newton step (with the mean-value form's exclusion, mean_value.hpp) (empty: excluded;
-// unique: certify; a good contraction: keep the contracted box), ε-inflation near a root
-// (the root often sits on the border), then bisection along the largest smear — or, for
-// a box narrower than `limit_width`, `at_limit` (the attack below the precision,
-// deep_attack.hpp, or the floor).
+// one interval Newton step, with the mean-value form's exclusions (mean_value.hpp)
+// (empty: excluded; unique: certify; a good contraction: keep the contracted box),
+// ε-inflation near a root (the root often sits on the border), then bisection along the
+// largest smear — or, for a box narrower than `limit_width`, `at_limit` (the attack
+// below the precision, deep_attack.hpp, or the floor) (src/DESIGN.md §Branch and bound).
 #pragma once
 
 #include <vector>
 
 #include "newton/interval_newton.hpp"
 #include "search/records.hpp"
+#include "search/smear_direction.hpp"
 #include "search/stats.hpp"
 
 namespace thom {
-
-/// Index of the coordinate to bisect: the largest smear |J_ij|·w_j summed over rows,
-/// relative to each row's total (Ibex's "smearsumrel"). Defined in cusp_search.cpp.
-template <int N>
-int smear_direction(const IMatrix<N>& jac, const Box<N>& x);
 
 template <int N, class Certify, class AtLimit>
 void newton_or_bisect(const SquareSystem<N>& sys, const Box<N>& x, const IMatrix<N>& jac, const Box<N>& limit,

@@ -1,6 +1,7 @@
 // What the searches report. Every certified root carries two boxes: `unique`, in which
 // interval Newton proved exactly one root (for every parameter of the box), and `tight`,
-// a much smaller box inside it that still contains the root.
+// a much smaller box inside it that still contains the root. The reasons a box is left
+// undecided: src/DESIGN.md §Undecided boxes.
 #pragma once
 
 #include <vector>
@@ -41,7 +42,7 @@ enum class Undecided : int {
   Degenerate = 1,    // a root was certified but its nature (cusp? node?) is undecided
   Boundary = 2,      // a certified root on the border of J or of a band
   Bifurcation = 3,   // for some parameter of the box a root may be singular or on the
-                     // border of J here: the count may change (regularity_search.hpp)
+                     // border of J here: the count may change (cusp_continuation.hpp)
   InternalMotion = 4,  // a root on or near an internal-motion line that is not proved to
                        // lie on it, or a band around a possible line that was set aside
                        // unsearched (internal_motion.hpp)

@@ -4,8 +4,9 @@
 #include <cmath>
 
 #include "arith/constants.hpp"
-#include "arith/trig.hpp"
+#include "arith/sincos.hpp"
 #include "newton/interval_newton.hpp"
+#include "search/cancel.hpp"
 #include "search/ball_domain.hpp"
 #include "search/line_roots.hpp"
 #include "systems/pair_system.hpp"
@@ -13,7 +14,7 @@
 namespace thom {
 
 void CaseCollector::add(const ItemResult& r) {
-  if (r.kind == SearchKind::Cusp || r.kind == SearchKind::Regular) {
+  if (r.kind == SearchKind::Cusp || r.kind == SearchKind::CuspContinuation) {
     cusps.insert(cusps.end(), r.cusps.begin(), r.cusps.end());
     cusp_undecided.insert(cusp_undecided.end(), r.cusp_undecided.begin(), r.cusp_undecided.end());
     cusp_stats += r.stats;
@@ -46,7 +47,7 @@ bool box_less(const Box<N>& a, const Box<N>& b) {
 Box<2> align(const Box<2>& b, const Box<2>& near) {
   Box<2> r;
   for (int i = 0; i < 2; ++i) {
-    const double k = std::round((mid(near(i)) - mid(b(i))) / 6.283185307179586);
+    const double k = std::round((mid(near(i)) - mid(b(i))) / kTwoPi);
     r(i) = b(i) + Interval(k) * two_pi_interval();
   }
   return r;
@@ -78,6 +79,7 @@ constexpr int kRebuildEvery = 3;
 
 bool is_cusp_root_on(const BallRoot& b, const CuspRecord& c, const Parameters& q, const CuspSystem& base,
                      const SearchSettings& s, int depth) {
+  throw_if_cancelled();  // up to 2^12 pieces: seconds over a wide box (cancel.hpp)
   const Box<2> m(b.unique(kM2), b.unique(kM3));
   const CuspSystem::OnSubBox sys(base, q);
   Box<2> t;
@@ -88,7 +90,7 @@ bool is_cusp_root_on(const BallRoot& b, const CuspRecord& c, const Parameters& q
   }
   if (box_subset<2>(t, m) && kernel_angle_in(b.unique(kPhi), sys.read(t).w)) return true;
   int widest = -1;
-  for (int i = 0; i < 7; ++i)
+  for (int i = 0; i < kParamCount; ++i)
     if (width(q[i]) > 0.0 && (widest < 0 || width(q[i]) > width(q[widest]))) widest = i;
   if (depth == 0 || widest < 0) return false;
   Parameters low = q, high = q;
@@ -247,6 +249,7 @@ CaseReport CaseCollector::resolve(const CaseAnalysis& analysis) const {
     candidates.push_back(n);
   };
   for (const BallRoot& b : roots) {
+    throw_if_cancelled();
     if (contains_zero(b.tight(kR))) {
       bool matched = false;
       for (std::size_t i = 0; i < rep.cusps.size() && !matched; ++i)
@@ -277,6 +280,7 @@ CaseReport CaseCollector::resolve(const CaseAnalysis& analysis) const {
     return box_less<2>(a.first, b.first);
   });
   for (const NodeRecord& n : candidates) {
+    throw_if_cancelled();
     bool merged = false;
     for (const NodeRecord& k : rep.nodes) {
       if (!might_be_same_node(n, k)) continue;

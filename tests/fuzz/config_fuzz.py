@@ -240,17 +240,19 @@ def end_to_end(thom, config, output, digest_of):
     proc = subprocess.Popen([thom, config, "-o", output, "--quiet"], stdout=subprocess.PIPE, stderr=subprocess.PIPE,
                             start_new_session=True)
     signalled = False
+    # 5 s; more for the sanitizer build (.ci/sanitizers), several times slower.
+    grace = float(os.environ.get("THOM_SIGTERM_GRACE", "5"))
     try:
         out, err = proc.communicate(timeout=1.0)
     except subprocess.TimeoutExpired:
         signalled, t0 = True, time.time()
         proc.send_signal(signal.SIGTERM)
         try:
-            out, err = proc.communicate(timeout=5.0)
+            out, err = proc.communicate(timeout=grace)
         except subprocess.TimeoutExpired:
             os.killpg(proc.pid, signal.SIGKILL)
             proc.communicate()
-            return [f"still running 5 s after SIGTERM"], "hang"
+            return [f"still running {grace:g} s after SIGTERM"], "hang"
         stop_seconds = time.time() - t0
     code, problems = proc.returncode, []
     for bad in (b"terminate called", b"Sanitizer", b"runtime error", b"Traceback", b"Aborted"):
@@ -276,7 +278,8 @@ def end_to_end(thom, config, output, digest_of):
             problems.append("refused, but the output folder changed")
         return problems, "refused"
     expected = "interrupted" if code == 128 + signal.SIGTERM else "complete"
-    if code == 128 + signal.SIGTERM and stop_seconds > 3.0:
+    # Prompt: 3 s in the plain build (grace 5 s), in proportion for the sanitizer build.
+    if code == 128 + signal.SIGTERM and stop_seconds > 0.6 * grace:
         problems.append(f"{stop_seconds:.1f} s to stop after SIGTERM")
     try:
         status, ok = digest_of(output)

@@ -18,3 +18,12 @@ target_include_directories(test_solver_random_robots PRIVATE ${PROJECT_SOURCE_DI
 # Hard robots of issue 11 (tiny singular values, near-degenerate designs): proved with
 # the default precisions, against the oracle's census.
 thom_add_gtest(test_solver_hard_robots SOURCES test_hard_robots.cpp LIBS thom_solver_checks)
+# Chart cells run as a sweep (JobState, serially): node counts over cells and certified
+# boundaries against the oracle.
+if(TARGET thom_driver)
+  thom_add_gtest(test_solver_chart_cells SOURCES test_chart_cells.cpp LIBS thom_solver_checks thom_driver thom_io_test_support)
+  target_include_directories(test_solver_chart_cells PRIVATE ${PROJECT_SOURCE_DIR}/tests/driver)
+endif()
+# Tolerance boxes around cases a, b, e (±0.005 on d2, d3, d4, r2): both counts proved by
+# continuation, against the oracle at corners, centre and interior designs.
+thom_add_gtest(test_solver_tolerance_boxes SOURCES test_tolerance_boxes.cpp LIBS thom_solver_checks)
