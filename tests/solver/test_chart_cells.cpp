@@ -23,15 +23,6 @@
 namespace thom_test {
 namespace {
 
-const char* const kPi = "3.14159265358979323846264338327950288";
-
-reference::CensusOptions torus_census() {
-  reference::CensusOptions o;
-  o.joints.lo2 = o.joints.lo3 = std::string("-") + kPi;
-  o.joints.hi2 = o.joints.hi3 = kPi;
-  return o;
-}
-
 std::string exact(double v) {  // every digit of a double (the oracle parses it exactly)
   char buf[80];
   std::snprintf(buf, sizeof buf, "%.60g", v);

@@ -16,22 +16,6 @@
 namespace thom_test {
 namespace {
 
-// J = the whole torus (continuation needs J without border).
-const char* const kPi = "3.14159265358979323846264338327950288";
-
-thom::SearchSettings torus_settings(double precision = 1e-2) {
-  thom::SearchSettings s = paper_settings(precision, false);
-  s.theta2 = s.theta3 = decimal_hull(std::string("-") + kPi, kPi);
-  return s;
-}
-
-reference::CensusOptions torus_census() {
-  reference::CensusOptions o;
-  o.joints.lo2 = o.joints.lo3 = std::string("-") + kPi;
-  o.joints.hi2 = o.joints.hi3 = kPi;
-  return o;
-}
-
 // A cell: fixed decimals, and d3 (and d4) as decimal ranges ("" for a point).
 struct Cell {
   std::string name, d2, r2, d3_lo, d3_hi, d4_lo, d4_hi;
@@ -78,7 +62,7 @@ TEST_P(ProvedCell, TheCountHoldsAtEveryDrawnManipulatorAndTheBoxesHoldTheCentres
   const Cell& c = GetParam();
   const thom::Parameters box = parameters_of(c);
   double seconds = 0.0;
-  const thom::CaseReport r = run_case(box, torus_settings(c.precision), &seconds);
+  const thom::CaseReport r = run_case(box, torus_settings(c.precision, false), &seconds);
   std::cout << c.name << ": " << r.cusps.size() << " cusps, " << r.cusp_undecided.size() << " undecided, "
             << seconds << " s\n";
   ASSERT_TRUE(r.cusps_at_centre);
@@ -124,7 +108,7 @@ TEST(Continuation, ACellAcrossACountChangeIsNotProved) {
   const reference::Census low = reference::take_census(design(c, c.d3_lo, "0.35"), torus_census());
   const reference::Census high = reference::take_census(design(c, c.d3_hi, "0.35"), torus_census());
   ASSERT_NE(low.cusps.size(), high.cusps.size()) << "the cell must hold a count change";
-  const thom::CaseReport r = run_case(parameters_of(c), torus_settings());
+  const thom::CaseReport r = run_case(parameters_of(c), torus_settings(1e-2, false));
   EXPECT_TRUE(r.cusps_at_centre);
   EXPECT_FALSE(r.cusps_proved()) << "a count proved for a cell whose corners differ (" << low.cusps.size()
                                  << " vs " << high.cusps.size() << ")";

@@ -17,8 +17,6 @@
 namespace thom_test {
 namespace {
 
-const char* const kPi = "3.14159265358979323846264338327950288";
-
 struct HardRobot {
   const char* name;
   const char* why;
@@ -43,18 +41,11 @@ const HardRobot kRobots[] = {
     {"near_degenerate_0.01%", "d3, d4 within 0.01%, r3 = 0.6", orthogonal("1", "1.0001", "0.11", "0.6"), 8, 4},
 };
 
-thom::SearchSettings torus_settings() {
-  thom::SearchSettings s = paper_settings(1e-4, true);
-  s.theta2 = s.theta3 = decimal_hull(std::string("-") + kPi, kPi);
+// thom's defaults (cusp precision 1e-4, node precision 1e-10), J the torus.
+thom::SearchSettings default_settings() {
+  thom::SearchSettings s = torus_settings(1e-4, true);
   s.node_precision = 1e-10;
   return s;
-}
-
-reference::CensusOptions torus_census() {
-  reference::CensusOptions o;
-  o.joints.lo2 = o.joints.lo3 = std::string("-") + kPi;
-  o.joints.hi2 = o.joints.hi3 = kPi;
-  return o;
 }
 
 class HardRobots : public ::testing::TestWithParam<HardRobot> {};
@@ -68,7 +59,7 @@ TEST_P(HardRobots, ProvedWithTheDefaultPrecisionsAndAgreeWithTheOracle) {
   ASSERT_EQ(census.cusps.size(), h.cusps);
   ASSERT_EQ(census.nodes.size(), h.nodes);
   double seconds = 0.0;
-  const thom::CaseReport r = run_case(parameters_of(h.design), torus_settings(), &seconds);
+  const thom::CaseReport r = run_case(parameters_of(h.design), default_settings(), &seconds);
   std::cout << label << ": " << r.cusps.size() << " cusps, " << r.nodes.size() << " nodes, undecided "
             << r.cusp_undecided.size() << "/" << r.node_undecided.size() << "/" << r.pair_undecided.size() << "; "
             << r.cusp_stats.boxes << " + " << r.node_stats.boxes << " boxes\n";

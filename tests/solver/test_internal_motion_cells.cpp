@@ -28,21 +28,6 @@
 namespace thom_test {
 namespace {
 
-const char* const kPi = "3.14159265358979323846264338327950288";
-
-thom::SearchSettings torus_settings() {
-  thom::SearchSettings s = paper_settings(1e-2, false);
-  s.theta2 = s.theta3 = decimal_hull(std::string("-") + kPi, kPi);
-  return s;
-}
-
-reference::CensusOptions torus_census() {
-  reference::CensusOptions o;
-  o.joints.lo2 = o.joints.lo3 = std::string("-") + kPi;
-  o.joints.hi2 = o.joints.hi3 = kPi;
-  return o;
-}
-
 reference::Design design(const std::string& d3, const std::string& d4) {
   reference::Design d;
   d.d2 = "1", d.r2 = "0.5", d.r3 = "0", d.d3 = d3, d.d4 = d4;
@@ -158,7 +143,7 @@ void check_cell(const Cell& c, Source source, Expect expect = Expect::AnyVerdict
   }
 
   double seconds = 0.0;
-  const thom::CaseReport r = run_case(box, torus_settings(), &seconds);
+  const thom::CaseReport r = run_case(box, torus_settings(1e-2, false), &seconds);
   std::cout << label << ": " << (r.cusps_proved() ? "proved" : "not proved") << ", " << r.cusps.size()
             << " cusps, " << r.cusp_undecided.size() << " undecided"
             << (r.cusps_at_centre ? " (by continuation)" : "") << "; oracle (corners | centre | interior):"
@@ -218,7 +203,7 @@ TEST(InternalMotionPoint, TwoCuspsNearALineAreProvedInBoxesHoldingTheOraclesCusp
   ASSERT_EQ(census.internal_motion.size(), 2u);
 
   double seconds = 0.0;
-  const thom::CaseReport r = run_case(parameters_of(d), torus_settings(), &seconds);
+  const thom::CaseReport r = run_case(parameters_of(d), torus_settings(1e-2, false), &seconds);
   std::cout << d.describe() << ": " << (r.cusps_proved() ? "proved" : "not proved") << ", " << r.cusps.size()
             << " cusps, " << r.cusp_undecided.size() << " undecided; oracle " << census.cusps.size() << "; "
             << seconds << " s" << std::endl;

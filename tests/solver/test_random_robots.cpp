@@ -34,7 +34,6 @@ namespace {
 using reference::JointPoint;
 using reference::Real;
 
-const char* const kPi = "3.14159265358979323846264338327950288";
 constexpr std::uint64_t kSeed = 1;
 constexpr int kFinished = 28;                 // per family finished within the budget
 constexpr int kMaxDesigns = 48;               // per family, at most
@@ -42,18 +41,11 @@ constexpr int kMinFinished = 20;              // fewer: thom got much slower, th
 constexpr std::uint64_t kBoxBudget = 250'000;  // per design (cusp + node searches)
 constexpr std::size_t kStep = 20'000;               // boxes per ItemRunner::step
 
-thom::SearchSettings torus_settings() {
-  thom::SearchSettings s = paper_settings(1e-4, true);
-  s.theta2 = s.theta3 = decimal_hull(std::string("-") + kPi, kPi);
+// thom's defaults (cusp precision 1e-4, node precision 1e-10), J the torus.
+thom::SearchSettings default_settings() {
+  thom::SearchSettings s = torus_settings(1e-4, true);
   s.node_precision = 1e-10;
   return s;
-}
-
-reference::CensusOptions torus_census() {
-  reference::CensusOptions o;
-  o.joints.lo2 = o.joints.lo3 = std::string("-") + kPi;
-  o.joints.hi2 = o.joints.hi3 = kPi;
-  return o;
 }
 
 reference::Design design_of(const random_designs::RandomDesign& r) {
@@ -175,7 +167,7 @@ Outcome check_design(const random_designs::RandomDesign& rd) {
   o.census_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   o.inconclusive = census.unresolved_cusp_candidates + census.unresolved_node_candidates > 0;
 
-  const BudgetedRun run = run_budgeted(parameters_of(d), torus_settings(), kBoxBudget);
+  const BudgetedRun run = run_budgeted(parameters_of(d), default_settings(), kBoxBudget);
   const thom::CaseReport& r = run.report;
   o.thom_seconds = run.seconds, o.boxes = run.boxes, o.cut = run.cusps_cut || run.nodes_cut;
   o.cusps_proved = r.cusps_proved() && !run.cusps_cut;

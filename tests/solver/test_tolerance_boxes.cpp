@@ -19,8 +19,6 @@
 namespace thom_test {
 namespace {
 
-const char* const kPi = "3.14159265358979323846264338327950288";
-
 struct ToleranceBox {
   const char* name;
   reference::Design nominal;  // d2, d3, d4, r2 widened by ±0.005
@@ -65,20 +63,12 @@ thom::Parameters box_of(const reference::Design& nominal) {
   return p;
 }
 
-reference::CensusOptions torus_census() {
-  reference::CensusOptions o;
-  o.joints.lo2 = o.joints.lo3 = std::string("-") + kPi;
-  o.joints.hi2 = o.joints.hi3 = kPi;
-  return o;
-}
-
 class ToleranceBoxes : public ::testing::TestWithParam<ToleranceBox> {};
 
 TEST_P(ToleranceBoxes, BothCountsProvedForEveryRobotAndTheOracleAgrees) {
   const ToleranceBox& t = GetParam();
   const thom::Parameters box = box_of(t.nominal);
-  thom::SearchSettings s = paper_settings(1e-4, true);
-  s.theta2 = s.theta3 = decimal_hull(std::string("-") + kPi, kPi);
+  const thom::SearchSettings s = torus_settings(1e-4, true);
   double seconds = 0.0;
   const thom::CaseReport r = run_case(box, s, &seconds);
   std::cout << "box " << t.name << ": " << r.cusps.size() << " cusps, " << r.nodes.size() << " nodes, "
@@ -136,9 +126,7 @@ TEST(ToleranceBoxAcrossACountChange, IsNotProved) {
       counts.insert(census.cusps.size());
     }
   ASSERT_GT(counts.size(), 1u) << "the oracle finds one cusp count at the corners: no count change to test";
-  thom::SearchSettings s = paper_settings(1e-2, false);
-  s.theta2 = s.theta3 = decimal_hull(std::string("-") + kPi, kPi);
-  const thom::CaseReport r = run_case(box, s);
+  const thom::CaseReport r = run_case(box, torus_settings(1e-2, false));
   EXPECT_FALSE(r.cusps_proved()) << r.cusps.size() << " cusps proved for a box across a count change";
 }
 

@@ -37,6 +37,23 @@ thom::SearchSettings paper_settings(double cusp_precision, bool nodes) {
   return s;
 }
 
+namespace {
+const char* const kPi = "3.14159265358979323846264338327950288";
+}  // namespace
+
+thom::SearchSettings torus_settings(double cusp_precision, bool nodes) {
+  thom::SearchSettings s = paper_settings(cusp_precision, nodes);
+  s.theta2 = s.theta3 = decimal_hull(std::string("-") + kPi, kPi);
+  return s;
+}
+
+reference::CensusOptions torus_census() {
+  reference::CensusOptions o;
+  o.joints.lo2 = o.joints.lo3 = std::string("-") + kPi;
+  o.joints.hi2 = o.joints.hi3 = kPi;
+  return o;
+}
+
 bool contains(const thom::Interval& x, const Real& v) {
   return Real(thom::lo(x)) <= v && v <= Real(thom::hi(x));
 }

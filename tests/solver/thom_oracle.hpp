@@ -6,6 +6,7 @@
 #include <string>
 
 #include "arith/box.hpp"
+#include "census.hpp"
 #include "design.hpp"
 #include "newton.hpp"
 #include "search/resolve.hpp"
@@ -22,6 +23,11 @@ thom::Parameters parameters_of(const reference::Design& d);
 
 /// The paper's settings: J = hull of [−3.1415, 3.1415]², node precision 2.5e-10.
 thom::SearchSettings paper_settings(double cusp_precision = 1e-4, bool nodes = true);
+/// The same with J the whole torus (θ2, θ3 ∈ the tightest enclosure of [−π, π]):
+/// continuation needs a J without border.
+thom::SearchSettings torus_settings(double cusp_precision, bool nodes);
+/// The oracle's census over that torus.
+reference::CensusOptions torus_census();
 
 /// v ∈ x, decided exactly (an MPFR number against two doubles).
 bool contains(const thom::Interval& x, const reference::Real& v);
