@@ -1,5 +1,6 @@
 #include "io/h5_digest.hpp"
 
+#include <algorithm>
 #include <bit>
 #include <map>
 #include <vector>
@@ -60,14 +61,20 @@ class Walker {
     Handle g(H5Gopen2(file_, path.c_str(), H5P_DEFAULT));
     if (!g.valid()) throw LayoutError("'" + path + "' cannot be opened (" + last_error() + ")");
     attributes(g.get(), path);
+    // In native order: HDF5 then walks the name index itself. Sorted by name (H5_ITER_INC),
+    // HDF5 1.10 builds a table of the links first, and on a damaged file frees pointers of
+    // that table it never set (HDFGroup/hdf5#5375, fixed after Debian 12's 1.10.8). The
+    // digest does not depend on the order (entries_ is sorted); the names are sorted so
+    // that the first error reported does not either.
     H5G_info_t info{};
     if (H5Gget_info(g.get(), &info) < 0) throw LayoutError("'" + path + "' cannot be read");
-    for (hsize_t i = 0; i < info.nlinks; ++i) {
-      const ssize_t n = H5Lget_name_by_idx(g.get(), ".", H5_INDEX_NAME, H5_ITER_INC, i, nullptr, 0, H5P_DEFAULT);
-      if (n < 0) throw LayoutError("a link of '" + path + "' cannot be read");
-      std::string name(static_cast<std::size_t>(n) + 1, '\0');
-      H5Lget_name_by_idx(g.get(), ".", H5_INDEX_NAME, H5_ITER_INC, i, name.data(), name.size(), H5P_DEFAULT);
-      name.resize(static_cast<std::size_t>(n));
+    std::vector<std::string> names;
+    hsize_t idx = 0;
+    if (H5Literate(g.get(), H5_INDEX_NAME, H5_ITER_NATIVE, &idx, collect_link, &names) < 0 ||
+        names.size() != info.nlinks)
+      throw LayoutError("a link of '" + path + "' cannot be read");
+    std::sort(names.begin(), names.end());
+    for (const std::string& name : names) {
       const std::string child = (path == "/" ? "/" : path + "/") + name;
       H5L_info_t link{};
       if (H5Lget_info(g.get(), name.c_str(), &link, H5P_DEFAULT) < 0 || link.type != H5L_TYPE_HARD)
@@ -114,12 +121,18 @@ class Walker {
     static_cast<std::vector<std::string>*>(out)->push_back(name);
     return 0;
   }
+  static herr_t collect_link(hid_t, const char* name, const H5L_info_t*, void* out) {
+    static_cast<std::vector<std::string>*>(out)->push_back(name);
+    return 0;
+  }
 
   void attributes(hid_t object, const std::string& path) {
     std::vector<std::string> names;
     hsize_t idx = 0;
-    if (H5Aiterate2(object, H5_INDEX_NAME, H5_ITER_INC, &idx, collect_name, &names) < 0)
+    // Native order, as for links (dense attribute storage has the same table).
+    if (H5Aiterate2(object, H5_INDEX_NAME, H5_ITER_NATIVE, &idx, collect_name, &names) < 0)
       throw LayoutError("the attributes of '" + path + "' cannot be read");
+    std::sort(names.begin(), names.end());
     for (const std::string& name : names) {
       if (path == "/" && name == kDigestAttribute) continue;
       const std::string key = path + "@" + name, what = "attribute '" + name + "' of '" + path + "'";
