@@ -66,6 +66,7 @@ std::vector<Parameters> witness_designs(const Parameters& cell, const SweepSpec&
 
 SearchSettings cell_settings(const JobConfig& config, CellRole role) {
   SearchSettings s = config.search;
+  s.skip_straddling = role == CellRole::Sweep && config.sweep.active();
   if (role != CellRole::Sweep) {
     s.band_width = config.search.band();
     s.cusp_precision = std::min(config.search.cusp_precision, kVerifyCuspPrecision);

@@ -67,6 +67,7 @@ CaseAnalysis::CaseAnalysis(const Parameters& params, const SearchSettings& setti
 
 std::vector<WorkItem> CaseAnalysis::initial_items(std::int32_t cell, std::uint64_t& next_id) const {
   std::vector<WorkItem> items;
+  if (skipped()) return items;
   auto add_all = [&](SearchKind kind, const std::vector<FlatBox>& boxes) {
     for (const FlatBox& b : boxes) {
       WorkItem w;

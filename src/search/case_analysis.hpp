@@ -44,6 +44,10 @@ class CaseAnalysis {
   const SearchSettings& settings() const { return settings_; }
   const JointDomain& domain() const { return domain_; }
   const InternalMotion& internal_motion() const { return im_; }
+  /// A sweep cell that may straddle the onset of internal motion (some of its robots may
+  /// have lines, not all provably): it is a boundary whatever its counts, so nothing is
+  /// searched (settings.skip_straddling; src/DESIGN.md §Internal motion).
+  bool skipped() const { return settings_.skip_straddling && !im_.lines.empty() && !im_.everywhere(); }
   /// The systems of the whole parameter box.
   const CaseSystems& box_systems() const { return *box_; }
   const KinematicMap& map() const { return box_->map; }

@@ -185,11 +185,11 @@ CaseReport CaseCollector::resolve(const CaseAnalysis& analysis) const {
   UpwardRounding up;
   CaseReport rep;
   const SearchSettings& s = analysis.settings();
-  rep.cusps_searched = s.search_cusps;
+  rep.cusps_searched = s.search_cusps && !analysis.skipped();
   rep.cusps_at_centre = analysis.by_continuation();
   rep.nodes_at_centre = analysis.by_continuation() && s.search_nodes;
   const CaseSystems& point = analysis.search_systems();
-  rep.nodes_searched = s.search_nodes;
+  rep.nodes_searched = s.search_nodes && !analysis.skipped();
   rep.cusp_stats = cusp_stats;
   rep.node_stats = node_stats;
   rep.cusp_seconds = cusp_seconds;

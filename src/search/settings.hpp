@@ -28,6 +28,9 @@ struct SearchSettings {
   bool search_cusps = true;
   bool search_nodes = true;
   std::shared_ptr<const CollisionSpec> collision;  // set: also pave joint space for collisions
+  // A cell of a sweep whose robots may have internal motion, not all provably, is never
+  // proved (it may straddle the onset: a boundary); set: its searches are not run.
+  bool skip_straddling = false;
 
   double band() const { return band_width > 0.0 ? band_width : cusp_precision; }
   /// The floor of a search of this precision.
