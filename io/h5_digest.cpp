@@ -70,7 +70,7 @@ class Walker {
     if (H5Gget_info(g.get(), &info) < 0) throw LayoutError("'" + path + "' cannot be read");
     std::vector<std::string> names;
     hsize_t idx = 0;
-    if (H5Literate(g.get(), H5_INDEX_NAME, H5_ITER_NATIVE, &idx, collect_link, &names) < 0 ||
+    if (H5Literate(g.get(), H5_INDEX_NAME, H5_ITER_NATIVE, &idx, collect_name<H5L_info_t>, &names) < 0 ||
         names.size() != info.nlinks)
       throw LayoutError("a link of '" + path + "' cannot be read");
     std::sort(names.begin(), names.end());
@@ -117,11 +117,9 @@ class Walker {
     entries_[path] = entry(type.tag, shape_of(space.get()), data.data(), data.size());
   }
 
-  static herr_t collect_name(hid_t, const char* name, const H5A_info_t*, void* out) {
-    static_cast<std::vector<std::string>*>(out)->push_back(name);
-    return 0;
-  }
-  static herr_t collect_link(hid_t, const char* name, const H5L_info_t*, void* out) {
+  // The callback of H5Literate (Info = H5L_info_t) and H5Aiterate2 (H5A_info_t).
+  template <class Info>
+  static herr_t collect_name(hid_t, const char* name, const Info*, void* out) {
     static_cast<std::vector<std::string>*>(out)->push_back(name);
     return 0;
   }
@@ -130,7 +128,7 @@ class Walker {
     std::vector<std::string> names;
     hsize_t idx = 0;
     // Native order, as for links (dense attribute storage has the same table).
-    if (H5Aiterate2(object, H5_INDEX_NAME, H5_ITER_NATIVE, &idx, collect_name, &names) < 0)
+    if (H5Aiterate2(object, H5_INDEX_NAME, H5_ITER_NATIVE, &idx, collect_name<H5A_info_t>, &names) < 0)
       throw LayoutError("the attributes of '" + path + "' cannot be read");
     std::sort(names.begin(), names.end());
     for (const std::string& name : names) {

@@ -266,7 +266,7 @@ void JobState::conclude_cell(int cell, CellResolution resolution, std::optional<
   s.singular_set = std::move(resolution.singular_set);
   // A sweep cell whose robots may have internal motion, but not all of them provably,
   // may straddle its onset: its class is not one, whatever its counts (a boundary).
-  const bool straddles = config_.sweep.active() && !s.internal_motion.lines.empty() && !s.internal_motion.everywhere();
+  const bool straddles = config_.sweep.active() && s.internal_motion.may_straddle();
   if (fully_proved(s.report) && !straddles) {
     s.status = CellStatus::Proved;
     if (config_.sweep.active()) add_verification_cells(cell);

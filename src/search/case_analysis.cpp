@@ -50,12 +50,13 @@ CaseAnalysis::CaseAnalysis(const Parameters& params, const SearchSettings& setti
       domain_(settings.theta2, settings.theta3, im_.set_aside ? im_.bands : std::vector<Interval>{}) {
   // Over a parameter box the roots of each system fill regions, not points: below the
   // precision deeper boxes decide nothing more, so there is no attack (deep_attack.hpp).
-  if (interval_parameters(params)) settings_.floor = std::numeric_limits<double>::infinity();
+  const std::optional<std::array<int, 2>> wide = interval_parameters(params);
+  if (wide) settings_.floor = std::numeric_limits<double>::infinity();
   if (settings.collision)
     collision_ = std::make_unique<CollisionAnalysis>(box_->map, settings.collision, settings.theta2, settings.theta3);
   if (!settings.search_cusps || im_.set_aside || !covers_circle(settings.theta2) || !covers_circle(settings.theta3))
     return;
-  swept_ = interval_parameters(params);
+  swept_ = wide;
   if (!swept_) return;
   Parameters centre = params;  // every wide parameter at its midpoint, swept or not
   for (int q = 0; q < static_cast<int>(Parameters::kNames.size()); ++q)

@@ -47,7 +47,7 @@ class CaseAnalysis {
   /// A sweep cell that may straddle the onset of internal motion (some of its robots may
   /// have lines, not all provably): it is a boundary whatever its counts, so nothing is
   /// searched (settings.skip_straddling; src/DESIGN.md §Internal motion).
-  bool skipped() const { return settings_.skip_straddling && !im_.lines.empty() && !im_.everywhere(); }
+  bool skipped() const { return settings_.skip_straddling && im_.may_straddle(); }
   /// The systems of the whole parameter box.
   const CaseSystems& box_systems() const { return *box_; }
   const KinematicMap& map() const { return box_->map; }

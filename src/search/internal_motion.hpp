@@ -30,6 +30,9 @@ struct InternalMotion {
       if (p) return true;
     return false;
   }
+  /// Some robots of the box may have internal motion, not provably all: a sweep cell may
+  /// straddle its onset (a boundary whatever its counts).
+  bool may_straddle() const { return !lines.empty() && !everywhere(); }
 };
 
 /// Lines with θ3 in `theta3`. When det Df factors, each band is its line; otherwise it
