@@ -53,7 +53,7 @@ std::string home_of(const std::string& key) {
   if (parameter_index(key) >= 0) return "manipulator";
   if (listed(kSearchKeys, key)) return "search";
   if (listed(kOutputKeys, key)) return "output";
-  if (key == "refine_depth" || key == "verify" || key == "witnesses") return "sweep";
+  if (key == "refine_depth" || key == "verify" || key == "witnesses" || key == "give_up") return "sweep";
   return "";
 }
 
@@ -144,6 +144,10 @@ void read_sweep(JobConfig& c, const ConfigSite& at, const std::string& v) {
     c.verify = read_integer(at, v, 0);
     if (c.verify > kMaxVerify)
       at.fail("at most " + std::to_string(kMaxVerify) + " designs per proved cell, got " + excerpt(v));
+    return;
+  }
+  if (at.key == "give_up") {
+    c.sweep.give_up = read_yes_no(at, v);
     return;
   }
   if (at.key == "witnesses") {

@@ -132,8 +132,12 @@ void CellColumns::add(const CellState& c) {
   put_value(cusps_without_ball_root, c.report.cusps_without_ball_root);
   put_value(status, static_cast<int>(c.status));
   put_value(complete, c.complete ? 1 : 0);
-  put_value(searched, c.report.cusps_searched ? (c.report.cusps_at_centre ? 2 : 1) : 0);
-  put_value(searched, c.report.nodes_searched ? (c.report.nodes_at_centre ? 2 : 1) : 0);
+  auto code = [&](bool searched_, bool at_centre) -> std::int8_t {
+    if (!searched_) return 0;
+    return c.report.given_up ? 3 : at_centre ? 2 : 1;
+  };
+  put_value(searched, code(c.report.cusps_searched, c.report.cusps_at_centre));
+  put_value(searched, code(c.report.nodes_searched, c.report.nodes_at_centre));
   put_value(role, static_cast<int>(c.role));
   put_value(verifies, c.verifies);
   put_value(sample, c.sample);
@@ -158,6 +162,7 @@ CellState CellColumns::at(std::size_t i) const {
   c.report.cusps_at_centre = searched.row(i)[0] == 2;
   c.report.nodes_searched = searched.row(i)[1] != 0;
   c.report.nodes_at_centre = searched.row(i)[1] == 2;
+  c.report.given_up = searched.row(i)[0] == 3 || searched.row(i)[1] == 3;
   const int r = role.values[i];
   if (r < 0 || r > 2) throw h5::LayoutError("'/cells/role' holds an unknown role " + std::to_string(r));
   c.role = static_cast<CellRole>(r);
@@ -184,8 +189,9 @@ void SweepColumns::add(const CellState& c) {
   for (int p = 0; p < kParamCount; ++p) put(full_params, c.params[p]);
   put_value(seconds, c.seconds);
   // Counts exist only for resolved cells and searches that ran; -1 otherwise.
-  put_value(cusps, c.complete && c.report.cusps_searched ? static_cast<std::int32_t>(c.report.cusps.size()) : -1);
-  put_value(nodes, c.complete && c.report.nodes_searched ? static_cast<std::int32_t>(c.report.nodes.size()) : -1);
+  const bool counted = c.complete && !c.report.given_up;
+  put_value(cusps, counted && c.report.cusps_searched ? static_cast<std::int32_t>(c.report.cusps.size()) : -1);
+  put_value(nodes, counted && c.report.nodes_searched ? static_cast<std::int32_t>(c.report.nodes.size()) : -1);
   put_value(parent, c.parent);
   put_value(depth, c.depth);
   put_value(internal_motion, c.internal_motion.lines.empty() ? 0 : c.internal_motion.everywhere() ? 1 : 2);

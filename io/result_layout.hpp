@@ -226,7 +226,10 @@ struct CellColumns : Columns<CellColumns> {
     v("/status", s.status, {{"meaning", kStatusMeaning}});
     v("/complete", s.complete);
     v("/searched", s.searched,
-      {{"columns", "cusps,nodes"}, {"meaning", "0 not searched, 1 searched, 2 by continuation (count proved for the cell, boxes of the centre)"}});
+      {{"columns", "cusps,nodes"},
+       {"meaning",
+        "0 not searched, 1 searched, 2 by continuation (count proved for the cell, boxes of the centre), "
+        "3 given up at the first undecided box (a sweep cell not proved: no count, no box kept)"}});
     v("/role", s.role, {{"meaning", kRoleMeaning}});
     v("/verifies", s.verifies), v("/sample", s.sample);
     v("/cusp_stats", s.cusp_stats, {{"columns", kStatsColumns}});

@@ -3,7 +3,10 @@
 //
 // Every field travels. A struct that grows a field must grow here too, or the field would
 // silently not reach the master (a cell's report resolved on a worker loses it): the
-// static_asserts below stop the build when the size of a struct sent whole changes.
+// static_asserts below count the fields of every struct serialized field by field (as
+// aggregate initialisation sees them) and stop the build when a count changes. A size
+// check would not do: a bool added to CaseReport fell into padding, was never sent, and
+// a given-up cell reached the master as a proved one.
 #pragma once
 
 #include <boost/serialization/array.hpp>
@@ -18,12 +21,34 @@
 #include "search/work.hpp"
 
 namespace thom::serialization_check {
-// x86-64 / LP64 sizes of the structs serialized field by field below.
-static_assert(sizeof(void*) != 8 || sizeof(ItemResult) == 240, "ItemResult changed: update mpi/serialization.hpp");
-static_assert(sizeof(void*) != 8 || sizeof(CaseReport) == 248, "CaseReport changed: update mpi/serialization.hpp");
-static_assert(sizeof(void*) != 8 || sizeof(NodeRecord) == 176, "NodeRecord changed: update mpi/serialization.hpp");
-static_assert(sizeof(void*) != 8 || sizeof(InternalMotion) == 80, "InternalMotion changed: update mpi/serialization.hpp");
-static_assert(sizeof(void*) != 8 || sizeof(CellOutcome) == 704, "CellOutcome changed: update mpi/serialization.hpp");
+// Converts to anything: T{AnyField{}, …} compiles with exactly as many as T has fields.
+struct AnyField {
+  template <class U>
+  operator U() const;  // NOLINT: implicit on purpose; never defined (unevaluated only)
+};
+template <class T, class... A>
+constexpr std::size_t field_count() {
+  if constexpr (requires { T{A{}..., AnyField{}}; }) return field_count<T, A..., AnyField>();
+  else return sizeof...(A);
+}
+template <class T, std::size_t N>
+constexpr bool fields_are() { return field_count<T>() == N; }
+// Parameters travel through operator[], which lists every field.
+static_assert(fields_are<CuspRecord, 3>(), "CuspRecord changed: update mpi/serialization.hpp");
+static_assert(fields_are<BallRoot, 2>(), "BallRoot changed: update mpi/serialization.hpp");
+static_assert(fields_are<UndecidedBox<2>, 2>() && fields_are<UndecidedBox<4>, 2>(),
+              "UndecidedBox changed: update mpi/serialization.hpp");
+static_assert(fields_are<SearchStats, 6>(), "SearchStats changed: update mpi/serialization.hpp");
+static_assert(fields_are<PavingBox, 4>(), "PavingBox changed: update mpi/serialization.hpp");
+static_assert(fields_are<WorkItem, 4>(), "WorkItem changed: update mpi/serialization.hpp");
+static_assert(fields_are<ItemResult, 12>(), "ItemResult changed: update mpi/serialization.hpp");
+static_assert(fields_are<NodeRecord, 5>(), "NodeRecord changed: update mpi/serialization.hpp");
+static_assert(fields_are<CaseReport, 16>(), "CaseReport changed: update mpi/serialization.hpp");
+static_assert(fields_are<InternalMotion, 4>(), "InternalMotion changed: update mpi/serialization.hpp");
+static_assert(fields_are<CellResolution, 3>(), "CellResolution changed: update mpi/serialization.hpp");
+static_assert(fields_are<Unit, 4>(), "Unit changed: update mpi/serialization.hpp");  // `items` stays home
+static_assert(fields_are<ItemOutcome, 2>(), "ItemOutcome changed: update mpi/serialization.hpp");
+static_assert(fields_are<CellOutcome, 9>(), "CellOutcome changed: update mpi/serialization.hpp");
 }  // namespace thom::serialization_check
 
 namespace boost::serialization {
@@ -112,7 +137,7 @@ template <class Ar>
 void serialize(Ar& ar, thom::CaseReport& r, unsigned) {
   ar & r.cusps & r.nodes & r.cusp_undecided & r.node_undecided & r.pair_undecided & r.cusp_stats & r.node_stats &
       r.cusp_seconds & r.node_seconds & r.ball_roots_at_cusps & r.cusps_without_ball_root & r.cusps_searched &
-      r.nodes_searched & r.cusps_at_centre & r.nodes_at_centre;
+      r.nodes_searched & r.cusps_at_centre & r.nodes_at_centre & r.given_up;
 }
 
 template <class Ar>
@@ -127,7 +152,7 @@ void serialize(Ar& ar, thom::CellResolution& r, unsigned) {
 
 template <class Ar>
 void serialize(Ar& ar, thom::Unit& u, unsigned) {
-  ar & u.kind & u.cell & u.item;
+  ar & u.kind & u.cell & u.item;  // not u.items: the master keeps it (Sent)
 }
 
 template <class Ar>

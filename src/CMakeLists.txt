@@ -15,8 +15,10 @@ add_library(thom_core STATIC
   systems/pair_system.cpp
   search/ball_domain.cpp
   search/case_analysis.cpp
+  search/case_systems.cpp
   search/cusp_search.cpp
   search/cusp_continuation.cpp
+  search/sub_cell.cpp
   search/internal_motion.cpp
   search/joint_domain.cpp
   search/line_roots.cpp

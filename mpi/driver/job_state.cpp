@@ -160,6 +160,7 @@ void JobState::complete(std::uint64_t id, const ItemResult& r) {
   running_.erase(it);
   collect_result(cells_[cell].state, r);
   ++items_done_;
+  if (gives_up(cell)) drop_queued(cell);
   close_item(cell);
 }
 
@@ -172,8 +173,9 @@ void JobState::give_back(std::uint64_t id, const ItemResult& partial, std::vecto
   ++items_done_;
   ++cuts_;
   std::vector<WorkItem> pieces;
-  for (std::vector<FlatBox>& p : cut_into_pieces(std::move(rest)))
-    pieces.push_back(WorkItem{next_id_++, original.cell, original.kind, std::move(p)});
+  if (!gives_up(original.cell))
+    for (std::vector<FlatBox>& p : cut_into_pieces(std::move(rest)))
+      pieces.push_back(WorkItem{next_id_++, original.cell, original.kind, std::move(p)});
   queue_first(std::move(pieces));
   close_item(original.cell);
 }
@@ -188,6 +190,10 @@ std::uint64_t JobState::split(std::uint64_t id, const ItemResult& partial, std::
   collect_result(c.state, partial);
   ++items_done_;
   std::uint64_t kept_id = 0;
+  if (gives_up(original.cell)) {
+    drop_queued(original.cell);
+    given.clear();
+  }
   if (!given.empty()) {
     WorkItem g{next_id_++, original.cell, original.kind, std::move(given)};
     ++c.open_items;
@@ -225,12 +231,24 @@ void JobState::complete_cell(CellOutcome o) {
       items.push_back(WorkItem{0, o.cell, o.cut->result.kind, std::move(p)});
   }
   for (WorkItem& w : o.unstarted) items.push_back(std::move(w));
+  if (gives_up(o.cell)) items.clear();
   for (WorkItem& w : items) {
     w.id = next_id_++;
     w.cell = o.cell;
   }
   queue_first(std::move(items));
   if (c.open_items == 0) finish_cell(o.cell);
+}
+
+bool JobState::gives_up(int cell) const {
+  const CellState& s = cells_[cell].state;
+  return s.collected.given_up(cell_settings(config_, s.role));
+}
+
+void JobState::drop_queued(int cell) {
+  const auto end = std::remove_if(queue_.begin(), queue_.end(), [&](const WorkItem& w) { return w.cell == cell; });
+  cells_[cell].open_items -= static_cast<std::uint64_t>(queue_.end() - end);
+  queue_.erase(end, queue_.end());
 }
 
 void JobState::close_item(int cell) {

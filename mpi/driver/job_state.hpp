@@ -115,6 +115,11 @@ class JobState {
   void queue_items(int cell);
   void queue_first(std::vector<WorkItem> items);
   void close_item(int cell);
+  /// The cell's search gives up at its first undecided box and has found one: nothing
+  /// more of it is queued (SearchSettings::give_up_unproved).
+  bool gives_up(int cell) const;
+  /// Its queued items are dropped (those running come back and are collected).
+  void drop_queued(int cell);
   /// All items of a cell split here are in: resolve it.
   void finish_cell(int cell);
   /// A cell's answer is known (resolved here or by a worker): status, refinement,

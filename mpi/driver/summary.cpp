@@ -62,12 +62,13 @@ void print_case(std::ostream& out, const RunRecord& run, const CellState& c) {
 void print_sweep(std::ostream& out, const CellState* cells, std::size_t n) {
   // (cusps, nodes, internal motion) of proved leaves; -1: not searched.
   std::map<std::tuple<int, int, int>, int> classes;
-  int leaves = 0, proved = 0;
+  int leaves = 0, proved = 0, given_up = 0;
   std::size_t n_sweep = 0;
   for (std::size_t i = 0; i < n; ++i) {
     const CellState& c = cells[i];
     if (c.role != CellRole::Sweep) continue;  // a verification design, not a cell of the sweep
     n_sweep += 1;
+    given_up += c.report.given_up ? 1 : 0;
     if (c.status == CellStatus::Refined) continue;
     ++leaves;
     if (c.status == CellStatus::Proved) {
@@ -78,7 +79,9 @@ void print_sweep(std::ostream& out, const CellState* cells, std::size_t n) {
     }
   }
   out << "sweep: " << n_sweep << " cells, " << leaves << " leaves, " << proved << " proved, " << leaves - proved
-      << " boundary/undecided\n";
+      << " boundary/undecided";
+  if (given_up > 0) out << " (" << given_up << " cells given up at their first undecided box)";
+  out << "\n";
   auto count_of = [](int n, const char* what) {
     return n < 0 ? std::string(what) + " not searched" : std::to_string(n) + " " + what;
   };

@@ -67,6 +67,7 @@ std::vector<Parameters> witness_designs(const Parameters& cell, const SweepSpec&
 SearchSettings cell_settings(const JobConfig& config, CellRole role) {
   SearchSettings s = config.search;
   s.skip_straddling = role == CellRole::Sweep && config.sweep.active();
+  s.give_up_unproved = s.skip_straddling && config.sweep.give_up;
   if (role != CellRole::Sweep) {
     s.band_width = config.search.band();
     s.cusp_precision = std::min(config.search.cusp_precision, kVerifyCuspPrecision);
@@ -75,8 +76,8 @@ SearchSettings cell_settings(const JobConfig& config, CellRole role) {
 }
 
 SearchCounts counts_of(const CaseReport& r) {
-  return {r.cusps_searched ? static_cast<std::int32_t>(r.cusps.size()) : -1,
-          r.nodes_searched ? static_cast<std::int32_t>(r.nodes.size()) : -1};
+  return {r.cusps_searched && !r.given_up ? static_cast<std::int32_t>(r.cusps.size()) : -1,
+          r.nodes_searched && !r.given_up ? static_cast<std::int32_t>(r.nodes.size()) : -1};
 }
 
 bool fully_proved(const CaseReport& r) {

@@ -71,21 +71,22 @@ std::vector<std::vector<FlatBox>> cut_into_pieces(std::vector<FlatBox> rest) {
 // ---- one item
 
 ItemRun::ItemRun(const CaseAnalysis& analysis, const WorkItem& item, std::uint64_t budget)
-    : runner_(analysis, item), budget_(budget) {}
+    : runner_(analysis, item), budget_(budget), give_up_(analysis.settings().give_up_unproved) {}
 
 bool ItemRun::step(std::size_t slice) {
-  if (stop_) return true;
+  if (stop_ || gave_up_) return true;
   if (budget_ > 0) slice = static_cast<std::size_t>(std::min<std::uint64_t>(slice, budget_ - std::min(budget_, boxes_)));
   if (slice == 0) return true;  // over budget
   const std::uint64_t before = runner_.stats().boxes;
   const bool done = runner_.step(slice);
   boxes_ += runner_.stats().boxes - before;
-  return done || over_budget();
+  gave_up_ = give_up_ && runner_.undecided_found();
+  return done || gave_up_ || over_budget();
 }
 
 ItemOutcome ItemRun::outcome() {
   ItemOutcome o;
-  o.rest = runner_.pending_boxes();
+  if (!gave_up_) o.rest = runner_.pending_boxes();
   o.result = runner_.take_result();
   return o;
 }
@@ -122,6 +123,7 @@ bool CellRun::step(std::size_t slice) {
     ItemOutcome o = current_->outcome();
     seconds_ += o.result.seconds;
     finished_.push_back(std::move(o.result));
+    if (current_->gave_up()) next_ = items_.size();  // the cell gives up: nothing more to run
     current_.reset();
     return next_ == items_.size() || stop_ || (budget_ > 0 && boxes_ >= budget_);
   }

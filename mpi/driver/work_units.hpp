@@ -74,7 +74,12 @@ class ItemRun {
   ItemRun(const CaseAnalysis& analysis, const WorkItem& item, std::uint64_t budget);
   /// One slice of at most `slice` boxes; true when the item is done or has used its budget.
   bool step(std::size_t slice = kSlice);
-  bool over_budget() const { return (stop_ || (budget_ > 0 && boxes_ >= budget_)) && runner_.pending() > 0; }
+  bool over_budget() const {
+    return !gave_up_ && (stop_ || (budget_ > 0 && boxes_ >= budget_)) && runner_.pending() > 0;
+  }
+  /// It stopped at an undecided box of a cell that gives up at its first (the boxes it
+  /// had not searched are dropped: the cell is not proved whatever they hold).
+  bool gave_up() const { return gave_up_; }
   /// Cut it now, as if its budget had passed (the next step() returns true).
   void stop_early() { stop_ = true; }
   /// Boxes processed since the start (donations do not reset it).
@@ -89,6 +94,8 @@ class ItemRun {
   ItemRunner runner_;
   std::uint64_t budget_, boxes_ = 0;
   bool stop_ = false;
+  const bool give_up_;
+  bool gave_up_ = false;
 };
 
 /// Every item of a cell, one after the other, stopped after `budget` boxes over all of

@@ -40,9 +40,6 @@ void split_grid(const Box<N>& b, const std::array<int, N>& parts, std::vector<Fl
 }
 }  // namespace
 
-CaseSystems::CaseSystems(const Parameters& params, int cover_depth)
-    : map(params), cusp(map), ball(map), readings(map), pair(readings), cover(readings, cover_depth) {}
-
 CaseAnalysis::CaseAnalysis(const Parameters& params, const SearchSettings& settings)
     : settings_(settings),
       box_(std::make_unique<CaseSystems>(params, settings.search_nodes ? settings.cover_depth : 0)),
@@ -64,6 +61,7 @@ CaseAnalysis::CaseAnalysis(const Parameters& params, const SearchSettings& setti
   centre_ = std::make_unique<CaseSystems>(centre, settings.search_nodes ? settings.cover_depth : 0);
   centre_settings_ = settings;  // the centre is a point: the attack is on
   centre_settings_.cusp_precision = std::min(settings.cusp_precision, kCentrePrecision);
+  sub_cells_ = std::make_unique<SubCellSystems>(*box_, domain_, *swept_);
 }
 
 std::vector<WorkItem> CaseAnalysis::initial_items(std::int32_t cell, std::uint64_t& next_id) const {
@@ -158,6 +156,9 @@ void forget(NodeProblem& p) { p.roots.clear(), p.undecided.clear(); }
 void forget(PairProblem& p) { p.roots.clear(), p.undecided.clear(); }
 void forget(BallContinuationProblem& p) { p.undecided.clear(); }
 void forget(PairContinuationProblem& p) { p.undecided.clear(); }
+template <class Problem>
+bool undecided_found(const Problem& p) { return !p.undecided.empty(); }
+bool undecided_found(const PavingProblem&) { return false; }  // a paving's undecided boxes are its output
 }  // namespace
 
 struct ItemRunner::Search {
@@ -170,6 +171,7 @@ struct ItemRunner::Search {
   virtual std::vector<FlatBox> pending_boxes() const = 0;
   virtual void collect(ItemResult& r) const = 0;
   virtual void forget() = 0;
+  virtual bool undecided_found() const = 0;
 };
 
 namespace {
@@ -205,6 +207,7 @@ struct Searcher final : ItemRunner::Search {
   std::vector<FlatBox> pending_boxes() const override { return flat(bb.pending_boxes()); }
   void collect(ItemResult& r) const override { thom::collect(problem, r); }
   void forget() override { thom::forget(problem); }
+  bool undecided_found() const override { return thom::undecided_found(problem); }
   static std::vector<FlatBox> flat(const std::vector<typename Problem::BoxType>& boxes) {
     std::vector<FlatBox> out;
     for (const auto& b : boxes) out.push_back(Codec::to(b));
@@ -222,10 +225,9 @@ std::unique_ptr<ItemRunner::Search> searcher(const WorkItem& item, Args&&... arg
 ItemRunner::ItemRunner(const CaseAnalysis& a, const WorkItem& item) : item_(item) {
   const CaseSystems& point = a.search_systems();
   const SearchSettings& s = a.search_settings();
-  auto continuation = [&] {
+  auto continuation = [&]() -> SubCellSystems& {
     if (!a.by_continuation()) throw std::invalid_argument("a continuation item for a case not by continuation");
-    const CaseSystems& box = a.box_systems();
-    return CellSystems{box.cusp, box.ball, box.readings, box.cover, a.domain()};
+    return a.sub_cells();
   };
   const double precision = a.settings().cusp_precision;  // the cell's: the continuation searches'
   switch (item.kind) {
@@ -239,8 +241,7 @@ ItemRunner::ItemRunner(const CaseAnalysis& a, const WorkItem& item) : item_(item
       search_ = searcher<PairProblem>(item, point.pair, point.readings, point.cover, a.domain(), s);
       break;
     case SearchKind::CuspContinuation:
-      continuation();
-      search_ = searcher<CuspContinuationProblem>(item, a.cusp_system(), a.parameters(), a.swept(), precision,
+      search_ = searcher<CuspContinuationProblem>(item, continuation(), a.parameters(), a.swept(), precision,
                                             a.settings().search_nodes);
       break;
     case SearchKind::BallContinuation:
@@ -273,6 +274,7 @@ bool ItemRunner::step(std::size_t budget) {
 }
 
 SearchStats ItemRunner::stats() const { return search_->stats(); }
+bool ItemRunner::undecided_found() const { return search_->undecided_found(); }
 std::size_t ItemRunner::pending() const { return search_->pending(); }
 std::vector<FlatBox> ItemRunner::donate(std::size_t count) { return search_->donate(count); }
 std::vector<FlatBox> ItemRunner::pending_boxes() const { return search_->pending_boxes(); }

@@ -9,32 +9,14 @@
 #include <optional>
 
 #include "collision/collision_analysis.hpp"
-#include "model/kinematic_map.hpp"
+#include "search/case_systems.hpp"
 #include "search/internal_motion.hpp"
 #include "search/joint_domain.hpp"
 #include "search/settings.hpp"
-#include "search/singular_cover.hpp"
+#include "search/sub_cell.hpp"
 #include "search/work.hpp"
-#include "systems/ball_system.hpp"
-#include "systems/cusp_system.hpp"
-#include "systems/map_readings.hpp"
-#include "systems/pair_system.hpp"
 
 namespace thom {
-
-/// Everything the searches read for one parameter box, built once.
-struct CaseSystems {
-  CaseSystems(const Parameters& params, int cover_depth);
-  CaseSystems(const CaseSystems&) = delete;
-  CaseSystems& operator=(const CaseSystems&) = delete;
-
-  KinematicMap map;
-  CuspSystem cusp;
-  BallSystem ball;
-  MapReadings readings;
-  PairSystem pair;
-  SingularCover cover;  // of {σ = 0}, for the node searches (empty when they do not run)
-};
 
 class CaseAnalysis {
  public:
@@ -73,6 +55,9 @@ class CaseAnalysis {
   static constexpr double kCentrePrecision = 1e-4;
   /// The wide parameters swept as coordinates (by continuation only).
   const std::array<int, 2>& swept() const { return *swept_; }
+  /// The systems the continuation searches read on parameter sub-boxes (sub_cell.hpp): a
+  /// cache the items of the cell share, so it changes as they run (by continuation only).
+  SubCellSystems& sub_cells() const { return *sub_cells_; }
 
   /// The cusp items first (they are fast, and node results are resolved against them).
   std::vector<WorkItem> initial_items(std::int32_t cell, std::uint64_t& next_id) const;
@@ -88,6 +73,7 @@ class CaseAnalysis {
   std::optional<std::array<int, 2>> swept_;  // set: by continuation
   std::unique_ptr<CaseSystems> centre_;
   SearchSettings centre_settings_;
+  std::unique_ptr<SubCellSystems> sub_cells_;
   std::unique_ptr<CollisionAnalysis> collision_;
 };
 
@@ -103,6 +89,9 @@ class ItemRunner {
   std::size_t pending() const;
   /// Counters so far.
   SearchStats stats() const;
+  /// Some box has been left undecided (what a cell that gives up at its first
+  /// undecided box looks at: SearchSettings::give_up_unproved).
+  bool undecided_found() const;
   /// Takes up to `count` pending boxes off the bottom of the stack.
   std::vector<FlatBox> donate(std::size_t count);
   /// The boxes still to be searched, bottom of the stack first.

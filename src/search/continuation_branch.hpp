@@ -21,8 +21,9 @@ namespace thom {
 /// coordinate to bisect and at the precision. A tuning constant: it changes how many
 /// boxes a proof takes and which cells are proved at a given precision, never what a
 /// proof shows. Below 1 the variables are cut first; much lower, and parameter boxes
-/// reach the precision while still too wide to be proved.
-constexpr double kParameterWeight = 0.4;
+/// reach the precision while still too wide to be proved. Cutting parameters pays since
+/// their sub-boxes get systems of their own (sub_cell.hpp).
+constexpr double kParameterWeight = 0.8;
 
 /// Every matrix of `a` is nonsingular: with Y the Newton preconditioner (any nonsingular
 /// Y would do: Y·a regular ⇒ a regular), ‖I − Y·a‖∞ < 1 — or, in 2-D, det a ∌ 0 or

@@ -56,16 +56,17 @@ std::optional<std::array<int, 2>> interval_parameters(const Parameters& p) {
 
 bool wide_parameter(const Interval& x) { return width(x) > kThinParameter * std::max(1.0, mag(x)); }
 
-CuspContinuationProblem::CuspContinuationProblem(const CuspSystem& cell_system, const Parameters& cell,
-                                     std::array<int, 2> swept, double precision, bool smooth_singular_set)
-    : sys_(cell_system), cell_(cell), swept_(swept), precision_(precision), smooth_(smooth_singular_set) {}
+CuspContinuationProblem::CuspContinuationProblem(SubCellSystems& cell_systems, const Parameters& cell,
+                                                 std::array<int, 2> swept, double precision, bool smooth_singular_set)
+    : sys_(cell_systems), cell_(cell), swept_(swept), precision_(precision), smooth_(smooth_singular_set) {}
 
 Box<4> CuspContinuationProblem::whole(const Box<2>& joint, const Parameters& cell, std::array<int, 2> swept) {
   return Box<4>(joint(0), joint(1), cell[swept[0]], swept[1] >= 0 ? cell[swept[1]] : Interval(0.0));
 }
 
 void CuspContinuationProblem::process(const Box<4>& b, std::vector<Box<4>>& children, SearchStats& stats) {
-  const CuspSystem::OnSubBox sys(sys_, parameters_at(cell_, swept_, b));
+  const Parameters p = parameters_at(cell_, swept_, b);
+  const CuspSystem::OnSubBox sys(sys_.at(p).cusp, p);
   const Box<2> x = variables_of<2>(b);
   const CuspSystem::Reading rd = sys.read(x);
   if (!may_vanish(rd.F)) {

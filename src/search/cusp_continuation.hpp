@@ -26,6 +26,7 @@
 #include "model/parameters.hpp"
 #include "search/records.hpp"
 #include "search/stats.hpp"
+#include "search/sub_cell.hpp"
 #include "systems/cusp_system.hpp"
 
 namespace thom {
@@ -51,11 +52,11 @@ class CuspContinuationProblem {
  public:
   using BoxType = Box<4>;  // (θ2, θ3, q1, q2); q2 = [0, 0] when there is one parameter
 
-  /// `cell_system` is the cusp system of the whole parameter box `cell`. With
+  /// `cell_systems` reads the cusp system on sub-boxes of the parameter box `cell`. With
   /// `smooth_singular_set` (node counts by continuation, node_continuation.hpp) it also
   /// proves {σ = 0} smooth (no root of F with w = 0 on it) and never tangent to a line.
-  CuspContinuationProblem(const CuspSystem& cell_system, const Parameters& cell, std::array<int, 2> swept,
-                    double precision, bool smooth_singular_set = false);
+  CuspContinuationProblem(SubCellSystems& cell_systems, const Parameters& cell, std::array<int, 2> swept,
+                          double precision, bool smooth_singular_set = false);
 
   /// The box J × P the search starts from.
   static Box<4> whole(const Box<2>& joint, const Parameters& cell, std::array<int, 2> swept);
@@ -66,7 +67,7 @@ class CuspContinuationProblem {
   std::vector<UndecidedBox<2>> undecided;
 
  private:
-  const CuspSystem& sys_;
+  SubCellSystems& sys_;
   const Parameters cell_;
   const std::array<int, 2> swept_;
   const double precision_;

@@ -17,8 +17,8 @@ Box<6> with_parameters(const Box<4>& x, const Parameters& cell, std::array<int, 
   return b;
 }
 
-BallContinuationProblem::BallContinuationProblem(const CellSystems& cell, const Parameters& params,
-                                             std::array<int, 2> swept, double precision)
+BallContinuationProblem::BallContinuationProblem(SubCellSystems& cell, const Parameters& params,
+                                                 std::array<int, 2> swept, double precision)
     : cell_(cell), params_(params), swept_(swept), precision_(precision) {}
 
 Box<6> BallContinuationProblem::whole(const Box<4>& ball_domain, const Parameters& cell, std::array<int, 2> swept) {
@@ -27,13 +27,14 @@ Box<6> BallContinuationProblem::whole(const Box<4>& ball_domain, const Parameter
 
 void BallContinuationProblem::process(const Box<6>& b, std::vector<Box<6>>& children, SearchStats& stats) {
   const Parameters p = parameters_at(params_, swept_, b);
-  const Deviations dev = cell_.readings.deviations(p);
+  const CellSystems cell = cell_.at(p);
+  const Deviations dev = cell.readings.deviations(p);
   const Box<4> x = variables_of<4>(b);
-  if (ball_box_excluded(x, cell_.domain, cell_.cover, cell_.readings, &dev)) {
+  if (ball_box_excluded(x, cell.domain, cell.cover, cell.readings, &dev)) {
     ++stats.excluded;
     return;
   }
-  const BallSystem::OnSubBox sys(cell_.ball, p);
+  const BallSystem::OnSubBox sys(cell.ball, p);
   IVector<4> v;
   IMatrix<4> jac;
   sys.evaluate(x, &v, &jac);
@@ -43,7 +44,7 @@ void BallContinuationProblem::process(const Box<6>& b, std::vector<Box<6>>& chil
   }
   Box<2> plus, minus;
   pair_points(x, plus, minus);
-  const CuspSystem::OnSubBox lines(cell_.cusp, p);
+  const CuspSystem::OnSubBox lines(cell.cusp, p);
   if (regular<4>(jac) && line_pairs_stay(lines, plus, minus)) {
     ++stats.excluded;  // settled: every root here is regular, for every parameter
     return;
@@ -51,20 +52,21 @@ void BallContinuationProblem::process(const Box<6>& b, std::vector<Box<6>>& chil
   contract_or_bisect<4>(sys, b, jac, precision_, children, undecided, stats);
 }
 
-PairContinuationProblem::PairContinuationProblem(const CellSystems& cell, const Parameters& params,
-                                             std::array<int, 2> swept, double precision)
+PairContinuationProblem::PairContinuationProblem(SubCellSystems& cell, const Parameters& params,
+                                                 std::array<int, 2> swept, double precision)
     : cell_(cell), params_(params), swept_(swept), precision_(precision) {}
 
 void PairContinuationProblem::process(const Box<6>& b, std::vector<Box<6>>& children, SearchStats& stats) {
   const Parameters p = parameters_at(params_, swept_, b);
-  const Deviations dev = cell_.readings.deviations(p);
+  const CellSystems cell = cell_.at(p);
+  const Deviations dev = cell.readings.deviations(p);
   const Box<4> x = variables_of<4>(b);
   // Pairs within kBallCoverage have a lift in the ball search's domain: its part.
-  if (pair_box_excluded(x, cell_.domain, cell_.cover, cell_.readings, &dev, kBallCoverage)) {
+  if (pair_box_excluded(x, cell.domain, cell.cover, cell.readings, &dev, kBallCoverage)) {
     ++stats.excluded;
     return;
   }
-  const PairSystem sys(cell_.readings, dev);
+  const PairSystem sys(cell.readings, dev);
   IVector<4> v;
   IMatrix<4> jac;
   sys.evaluate(x, &v, &jac);
@@ -72,7 +74,7 @@ void PairContinuationProblem::process(const Box<6>& b, std::vector<Box<6>>& chil
     ++stats.excluded;
     return;
   }
-  const CuspSystem::OnSubBox lines(cell_.cusp, p);
+  const CuspSystem::OnSubBox lines(cell.cusp, p);
   if (regular<4>(jac) && line_pairs_stay(lines, Box<2>(x(0), x(1)), Box<2>(x(2), x(3)))) {
     ++stats.excluded;
     return;

@@ -33,21 +33,13 @@
 #include "search/joint_domain.hpp"
 #include "search/records.hpp"
 #include "search/singular_cover.hpp"
+#include "search/sub_cell.hpp"
 #include "search/stats.hpp"
 #include "systems/ball_system.hpp"
 #include "systems/cusp_system.hpp"
 #include "systems/map_readings.hpp"
 
 namespace thom {
-
-/// The systems of the whole parameter box that both searches read (on sub-boxes).
-struct CellSystems {
-  const CuspSystem& cusp;
-  const BallSystem& ball;
-  const MapReadings& readings;
-  const SingularCover& cover;
-  const JointDomain& domain;
-};
 
 /// The continuation searches give the ball system every pair within this max-norm
 /// distance (the point searches: BallDomain::kCovered): near the diagonal, pairs on
@@ -58,14 +50,14 @@ constexpr double kBallCoverage = 1.0;
 class BallContinuationProblem {
  public:
   using BoxType = Box<6>;
-  BallContinuationProblem(const CellSystems& cell, const Parameters& params, std::array<int, 2> swept,
-                        double precision);
+  BallContinuationProblem(SubCellSystems& cell, const Parameters& params, std::array<int, 2> swept,
+                          double precision);
   static Box<6> whole(const Box<4>& ball_domain, const Parameters& cell, std::array<int, 2> swept);
   void process(const Box<6>& b, std::vector<Box<6>>& children, SearchStats& stats);
   std::vector<UndecidedBox<4>> undecided;  // ball boxes
 
  private:
-  CellSystems cell_;
+  SubCellSystems& cell_;
   const Parameters params_;
   const std::array<int, 2> swept_;
   const double precision_;
@@ -75,13 +67,13 @@ class BallContinuationProblem {
 class PairContinuationProblem {
  public:
   using BoxType = Box<6>;
-  PairContinuationProblem(const CellSystems& cell, const Parameters& params, std::array<int, 2> swept,
-                        double precision);
+  PairContinuationProblem(SubCellSystems& cell, const Parameters& params, std::array<int, 2> swept,
+                          double precision);
   void process(const Box<6>& b, std::vector<Box<6>>& children, SearchStats& stats);
   std::vector<UndecidedBox<4>> undecided;  // pair boxes
 
  private:
-  CellSystems cell_;
+  SubCellSystems& cell_;
   const Parameters params_;
   const std::array<int, 2> swept_;
   const double precision_;

@@ -24,11 +24,13 @@ struct CaseReport {
   bool cusps_at_centre = false;  // by continuation: the count holds for the whole box, the
                                  // cusp boxes are those of its centre manipulator
   bool nodes_at_centre = false;  // the same for the nodes (node_continuation.hpp)
+  bool given_up = false;  // a sweep cell whose search stopped at its first undecided box
+                          // (SearchSettings::give_up_unproved): no count, no box kept
 
   /// Counts hold for every parameter of the box: nothing left undecided.
-  bool cusps_proved() const { return cusps_searched && cusp_undecided.empty(); }
+  bool cusps_proved() const { return cusps_searched && !given_up && cusp_undecided.empty(); }
   bool nodes_proved() const {
-    return nodes_searched && node_undecided.empty() && pair_undecided.empty();
+    return nodes_searched && !given_up && node_undecided.empty() && pair_undecided.empty();
   }
 };
 
@@ -46,6 +48,10 @@ struct CaseCollector {
   std::uint64_t cusp_items = 0, node_items = 0;  // items completed
 
   void add(const ItemResult& r);
+  /// Some box is left undecided.
+  bool any_undecided() const { return !cusp_undecided.empty() || !node_undecided.empty() || !pair_undecided.empty(); }
+  /// The search of a cell that gives up at its first undecided box may stop (or has).
+  bool given_up(const SearchSettings& s) const { return s.give_up_unproved && any_undecided(); }
   CaseReport resolve(const CaseAnalysis& analysis) const;
 };
 

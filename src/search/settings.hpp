@@ -31,6 +31,10 @@ struct SearchSettings {
   // A cell of a sweep whose robots may have internal motion, not all provably, is never
   // proved (it may straddle the onset: a boundary); set: its searches are not run.
   bool skip_straddling = false;
+  // A sweep cell is proved only if no box is left undecided; set: its search stops at
+  // the first undecided box, and the cell is reported given up (nothing of it is kept:
+  // which box came first depends on how the work was cut). src/DESIGN.md §Work items.
+  bool give_up_unproved = false;
 
   double band() const { return band_width > 0.0 ? band_width : cusp_precision; }
   /// The floor of a search of this precision.

@@ -19,6 +19,7 @@ struct SweepAxis {
 struct SweepSpec {
   std::vector<SweepAxis> axes;
   int refine_depth = 0;  // adaptive refinement of cells whose counts are not proved
+  bool give_up = true;   // a cell's search stops at its first undecided box
   bool active() const { return !axes.empty(); }
 };
 

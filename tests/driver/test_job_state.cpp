@@ -260,4 +260,54 @@ TEST(JobStateWholeCells, CellsOutWholeAtACheckpointAreBegunAgainOnResume) {
   drive::expect_same_results(drive::finished(c), resumed.snapshot("complete", 1.0, 1, Balance()));
 }
 
+
+// [sweep] give_up (src/DESIGN.md §Work items): a cell that cannot be proved stops at its
+// first undecided box, and its report is the same however the work was cut.
+const std::string kOneCell =
+    "[manipulator]\nd2 = 1\nd4 = 0.35\nr2 = 0.5\n"
+    "[search]\n"
+    "theta2 = [-3.14159265358979324, 3.14159265358979324]\n"
+    "theta3 = [-3.14159265358979324, 3.14159265358979324]\n"
+    "cusp_precision = 1e-2\nnodes = no\n{extra}"
+    "[sweep]\n";
+
+TEST(JobStateGiveUp, ACellAcrossACountChangeGivesUpTheSameWayWhereverTheWorkIsCut) {
+  // 0 cusps at d3 = 1.2, 4 at 1.4 (the oracle's census, tests/solver/test_continuation.cpp).
+  const std::string across = kOneCell + "d3 = [1.2, 1.4] / 1\n";
+  const RunRecord whole = drive::finished(config(across, budget(0)));
+  ASSERT_EQ(whole.cells.size(), 1u);
+  const CellState& c = whole.cells[0];
+  EXPECT_EQ(c.status, CellStatus::Boundary);
+  EXPECT_TRUE(c.report.given_up);
+  EXPECT_FALSE(fully_proved(c.report));
+  EXPECT_EQ(counts_of(c.report).cusps, -1);
+  EXPECT_TRUE(c.report.cusps.empty() && c.report.cusp_undecided.empty());
+  EXPECT_EQ(c.report.cusp_stats.boxes, 0u);  // what was searched before it gave up depends on the cut
+  for (const int b : {40, 300}) {
+    SCOPED_TRACE("item_budget = " + std::to_string(b));
+    JobState job(config(across, budget(b)));
+    drive::run(job, {.reverse = true, .donate = true});
+    EXPECT_GT(job.progress().cuts, 0u);
+    drive::expect_same_results(whole, job.snapshot("complete", 1.0, 1, Balance()));
+  }
+  // Searched to the end, the same cell lists why it is not proved: the count may change.
+  const RunRecord full = drive::finished(config(across + "give_up = no\n", budget(0)));
+  const CellState& f = full.cells[0];
+  EXPECT_EQ(f.status, CellStatus::Boundary);
+  EXPECT_FALSE(f.report.given_up);
+  ASSERT_FALSE(f.report.cusp_undecided.empty());
+  EXPECT_TRUE(std::any_of(f.report.cusp_undecided.begin(), f.report.cusp_undecided.end(),
+                          [](const UndecidedBox<2>& u) { return u.why == Undecided::Bifurcation; }));
+  EXPECT_GT(f.report.cusp_stats.boxes, 0u);
+}
+
+TEST(JobStateGiveUp, AProvedCellIsTheSameWithOrWithoutGivingUp) {
+  const std::string proved = kOneCell + "d3 = [1.5, 1.7] / 1\n";  // 4 cusps throughout
+  const RunRecord a = drive::finished(config(proved));
+  ASSERT_EQ(a.cells[0].status, CellStatus::Proved);
+  EXPECT_FALSE(a.cells[0].report.given_up);
+  EXPECT_EQ(a.cells[0].report.cusps.size(), 4u);
+  drive::expect_same_results(a, drive::finished(config(proved + "give_up = no\n")));
+}
+
 }  // namespace

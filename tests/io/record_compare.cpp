@@ -92,6 +92,9 @@ void same_report(const CaseReport& a, const CaseReport& b, const Path& at) {
   EXPECT_EQ(a.cusps_without_ball_root, b.cusps_without_ball_root) << at;
   EXPECT_EQ(a.cusps_searched, b.cusps_searched) << at;
   EXPECT_EQ(a.nodes_searched, b.nodes_searched) << at;
+  EXPECT_EQ(a.cusps_at_centre, b.cusps_at_centre) << at;
+  EXPECT_EQ(a.nodes_at_centre, b.nodes_at_centre) << at;
+  EXPECT_EQ(a.given_up, b.given_up) << at;
 }
 
 void same_cell(const CellState& a, const CellState& b, const Path& at) {

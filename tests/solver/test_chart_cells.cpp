@@ -35,34 +35,42 @@ reference::Design design(double d3, double d4) {
   return d;
 }
 
-std::string sweep_text(const std::string& d3, const std::string& d4, bool nodes, int refine, int witnesses) {
+std::string sweep_text(const std::string& d3, const std::string& d4, bool nodes, int refine, int witnesses,
+                       const std::string& precision = "5e-3") {
   return "[manipulator]\nd2 = 1\nr2 = 0.5\nr3 = 0\n[search]\n"
          "theta2 = [-3.14159265358979324, 3.14159265358979324]\n"
-         "theta3 = [-3.14159265358979324, 3.14159265358979324]\ncusp_precision = 5e-3\n" +
+         "theta3 = [-3.14159265358979324, 3.14159265358979324]\ncusp_precision = " + precision + "\n" +
          std::string(nodes ? "" : "nodes = no\n") + "[sweep]\nd3 = " + d3 + "\nd4 = " + d4 +
          "\nrefine_depth = " + std::to_string(refine) + "\nwitnesses = " + std::to_string(witnesses) + "\n";
 }
 
 struct Cell {
   std::string name, d3, d4;  // one sweep cell: "[lo, hi] / 1"
+  std::string precision = "5e-3";
 };
 void PrintTo(const Cell& c, std::ostream* os) { *os << c.name; }
 
 // Cells without a count change inside (the oracle's census at many designs says so):
 // 4 cusps and no node; no cusp, no node; and two internal-motion cells (every robot has
-// the lines θ3 = ±arccos(−d3/d4)): 2 cusps and 2 nodes, no cusp and 2 nodes.
+// the lines θ3 = ±arccos(−d3/d4)): 2 cusps and 2 nodes, no cusp and 2 nodes. Then wide
+// cells, proved since the continuation reads systems of its parameter sub-boxes
+// (src/search/sub_cell.hpp; before, none of them was): 0.2 wide with 4 cusps and 2 nodes,
+// 0.2 wide with internal motion, 0.4 wide with 4 cusps and no node.
 const Cell kCells[] = {
     {"d3_2_0_2_1_d4_1_0_1_1", "[2.0, 2.1] / 1", "[1.0, 1.1] / 1"},
     {"d3_0_6_0_7_d4_0_3_0_4", "[0.6, 0.7] / 1", "[0.3, 0.4] / 1"},
     {"d3_1_0_1_1_d4_2_0_2_1", "[1.0, 1.1] / 1", "[2.0, 2.1] / 1"},
     {"d3_0_3_0_4_d4_1_5_1_6", "[0.3, 0.4] / 1", "[1.5, 1.6] / 1"},
+    {"d3_2_4_2_6_d4_0_4_0_6", "[2.4, 2.6] / 1", "[0.4, 0.6] / 1", "1e-3"},
+    {"d3_0_8_1_0_d4_1_6_1_8", "[0.8, 1.0] / 1", "[1.6, 1.8] / 1", "1e-3"},
+    {"d3_2_8_3_2_d4_1_2_1_6", "[2.8, 3.2] / 1", "[1.2, 1.6] / 1", "1e-3"},
 };
 
 class ChartCell : public ::testing::TestWithParam<Cell> {};
 
 TEST_P(ChartCell, CuspAndNodeCountsAreProvedAndTheOracleFindsThemInside) {
   const Cell& cell = GetParam();
-  const thom::JobConfig c = thom::parse_config(cell.name + ".cfg", sweep_text(cell.d3, cell.d4, true, 0, 0));
+  const thom::JobConfig c = thom::parse_config(cell.name + ".cfg", sweep_text(cell.d3, cell.d4, true, 0, 0, cell.precision));
   const thom::RunRecord run = thom::drive::finished(c);
   ASSERT_EQ(run.cells.size(), 1u);
   const thom::CellState& s = run.cells[0];

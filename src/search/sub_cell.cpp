@@ -1,0 +1,25 @@
+#include "search/sub_cell.hpp"
+
+namespace thom {
+
+SubCellSystems::SubCellSystems(const CaseSystems& cell, const JointDomain& domain, std::array<int, 2> swept)
+    : cell_(cell), domain_(domain), swept_(swept) {}
+
+CellSystems SubCellSystems::at(const Parameters& p) {
+  const Parameters& whole = cell_.map.parameters();
+  double share = 1.0;  // the sub-box's part of the cell, swept parameters only
+  for (int q : swept_)
+    if (q >= 0 && width(whole[q]) > 0.0) share *= width(p[q]) / width(whole[q]);
+  if (share > kOwnSystems) return CellSystems{cell_.cusp, cell_.ball, cell_.readings, cell_.cover, domain_};
+  const std::array<double, 4> key = {lo(p[swept_[0]]), hi(p[swept_[0]]), swept_[1] >= 0 ? lo(p[swept_[1]]) : 0.0,
+                                     swept_[1] >= 0 ? hi(p[swept_[1]]) : 0.0};
+  auto it = kept_.find(key);
+  if (it == kept_.end()) {
+    if (kept_.size() >= kKept) kept_.clear();
+    it = kept_.emplace(key, std::make_unique<ParameterSystems>(p)).first;
+  }
+  const ParameterSystems& s = *it->second;
+  return CellSystems{s.cusp, s.ball, s.readings, cell_.cover, domain_};
+}
+
+}  // namespace thom

@@ -1,0 +1,68 @@
+// Systems over the parameter sub-boxes of a cell, for the continuation searches
+// (src/DESIGN.md §Continuation, "Sub-cell systems").
+//
+// A continuation box carries a parameter sub-box of its cell. The cell's systems read on
+// it (OnSubBox) shrink the first-order terms of their coefficients with the sub-box but
+// keep the cell's remainder, which grows with the square of the cell's width: on a wide
+// cell the regularity tests stall at the precision however small the sub-box. Systems
+// built over the sub-box itself have a remainder of the sub-box's width squared. They
+// are built once a sub-box is at most half the cell (area of the swept parameters) and
+// kept for the boxes that share it (bisection makes the sub-boxes dyadic, so few are
+// distinct; building one costs about as much as 100 boxes). Which systems a box reads
+// depends on the box alone, so results do not depend on the cache.
+#pragma once
+
+#include <array>
+#include <map>
+#include <memory>
+
+#include "model/kinematic_map.hpp"
+#include "search/case_systems.hpp"
+#include "search/joint_domain.hpp"
+#include "search/singular_cover.hpp"
+#include "systems/ball_system.hpp"
+#include "systems/cusp_system.hpp"
+#include "systems/map_readings.hpp"
+
+namespace thom {
+
+/// The systems both continuation searches read for one parameter box.
+struct ParameterSystems {
+  explicit ParameterSystems(const Parameters& p) : map(p), cusp(map), ball(map), readings(map) {}
+  KinematicMap map;
+  CuspSystem cusp;
+  BallSystem ball;
+  MapReadings readings;
+};
+
+/// What a continuation search reads on one box: systems valid for every parameter of
+/// the box (read on its sub-box with OnSubBox, Deviations), the cell's singular-set cover
+/// (it encloses {σ = 0} for every parameter of the cell, so of the sub-box) and domain.
+struct CellSystems {
+  const CuspSystem& cusp;
+  const BallSystem& ball;
+  const MapReadings& readings;
+  const SingularCover& cover;
+  const JointDomain& domain;
+};
+
+class SubCellSystems {
+ public:
+  /// The systems of the whole cell (kept by reference) and the parameters that are
+  /// coordinates of the continuation boxes (q2 = −1 for one).
+  SubCellSystems(const CaseSystems& cell, const JointDomain& domain, std::array<int, 2> swept);
+  /// The systems for the parameter sub-box `p` of the cell; valid until the next call.
+  CellSystems at(const Parameters& p);
+  /// A sub-box at most this share of the cell gets systems of its own.
+  static constexpr double kOwnSystems = 0.5;
+  /// Sub-boxes kept at most (then all are dropped: a cache, results do not change).
+  static constexpr std::size_t kKept = 512;
+
+ private:
+  const CaseSystems& cell_;
+  const JointDomain& domain_;
+  const std::array<int, 2> swept_;
+  std::map<std::array<double, 4>, std::unique_ptr<ParameterSystems>> kept_;
+};
+
+}  // namespace thom
