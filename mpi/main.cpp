@@ -216,6 +216,7 @@ int run_job(const mpi::communicator* world, Plan& p) {
   } else {
     thom::MasterOptions opt;
     opt.quiet = p.args.quiet;
+    opt.works = ranks - 1 <= thom::kMasterWorksUpTo;
     outcome = thom::Master(*world, job, file, opt).run();
   }
   if (outcome.end == thom::RunOutcome::End::Complete) thom::print_summary(std::cout, file.record(), p.output);

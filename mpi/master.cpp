@@ -15,6 +15,7 @@
 #include <boost/mpi.hpp>
 
 #include "mpi/driver/signals.hpp"
+#include "mpi/driver/verification.hpp"
 #include "mpi/protocol.hpp"
 #include "search/cancel.hpp"
 
@@ -81,7 +82,7 @@ RunOutcome Master::run() {
     (got ? load_.busy_cpu : load_.idle_cpu) += thread_cpu_seconds() - cpu;
     ++(got ? load_.busy_rounds : load_.idle_rounds);
     if (over) break;
-    if (!got) std::this_thread::sleep_for(kNap);
+    if (!got && !work_a_slice()) std::this_thread::sleep_for(kNap);
   }
   } catch (const Cancelled& c) {
     std::string why = "interrupted by signal " + std::to_string(c.signal);
@@ -260,6 +261,52 @@ void Master::ask_for_donations() {
     workers_[best].unit_since = now_;  // rotate among busy workers
     ++asks_outstanding_;
     ++file_.balance().requests;
+  }
+}
+
+// ---- the master's own unit
+
+bool Master::work_a_slice() {
+  if (!options_.works) return false;
+  const bool running = own_item_ || own_cell_;
+  if (!running) {
+    // Workers first: only when every one has said Hello and holds work.
+    if (ready_ < world_.size() - 1 || !idle_.empty() || !job_.has_work()) return false;
+    own_ = job_.take(1);
+    if (own_.kind == Unit::Kind::Item) own_item_.emplace(job_.analysis(own_.cell), own_.item, job_.item_budget());
+    else own_cell_.emplace(job_.analysis(own_.cell), own_.cell, job_.item_budget());
+  } else if (!idle_.empty() && !job_.has_work()) {
+    // A worker waits and nothing is queued: share, as a worker asked to does.
+    if (own_item_ && own_item_->pending() >= 2) {
+      std::vector<FlatBox> given = own_item_->runner().donate(own_item_->pending() / 2);
+      const ItemResult partial = own_item_->runner().take_result();
+      own_.item.id = job_.split(own_.item.id, partial, std::move(given), own_item_->runner().pending_boxes());
+    } else if (own_cell_) {
+      own_cell_->stop_early();
+    }
+  }
+  const double t0 = steady_seconds();
+  const bool done = own_item_ ? own_item_->step() : own_cell_->step();
+  file_.balance().ranks[0].busy_seconds += steady_seconds() - t0;
+  if (done) finish_own_unit();
+  return true;
+}
+
+void Master::finish_own_unit() {
+  RankBalance& me = file_.balance().ranks[0];
+  if (own_item_) {
+    ItemOutcome o = own_item_->outcome();
+    own_item_.reset();
+    me.boxes += o.result.stats.boxes;
+    ++me.items;
+    if (o.rest.empty()) job_.complete(own_.item.id, o.result);
+    else job_.give_back(own_.item.id, o.result, std::move(o.rest));
+  } else {
+    CellOutcome o = own_cell_->outcome(singular_set_precision(job_.config(), job_.cell_role(own_.cell)));
+    own_cell_.reset();
+    me.boxes += o.boxes;
+    me.items += o.items;
+    job_.complete_cell(std::move(o));
   }
 }
 

@@ -6,6 +6,7 @@
 #pragma once
 
 #include <deque>
+#include <optional>
 #include <set>
 #include <string>
 #include <vector>
@@ -22,7 +23,12 @@ namespace thom {
 struct MasterOptions {
   bool quiet = false;           // no progress lines
   double worker_timeout = 120;  // seconds without a sign of life from a busy worker
+  bool works = false;           // the master also runs units when every worker is fed
 };
+
+/// On at most this many workers the master also runs units between its rounds (a
+/// laptop's `mpirun -np 2` then computes on both cores); on more it only serves them.
+inline constexpr int kMasterWorksUpTo = 3;
 
 class Master {
  public:
@@ -75,6 +81,10 @@ class Master {
   std::size_t batch_size();
   void send_batch(int w, std::size_t units);
   void ask_for_donations();
+  /// The master's own unit (MasterOptions::works): one slice of it, taken when every
+  /// worker has something and work waits; false when there was nothing to do.
+  bool work_a_slice();
+  void finish_own_unit();
   void check_health();
   void report_progress();
   void stop_workers();
@@ -103,6 +113,10 @@ class Master {
   double item_seconds_ = 0.0, cell_seconds_ = 0.0;
   std::uint64_t items_seen_ = 0, cells_seen_ = 0;
   Load load_;
+  // The unit the master runs itself (one of the two runs is set while it has one).
+  Unit own_;
+  std::optional<ItemRun> own_item_;
+  std::optional<CellRun> own_cell_;
 };
 
 }  // namespace thom
