@@ -8,7 +8,7 @@
 // built over the sub-box itself have a remainder of the sub-box's width squared. They
 // are built once a sub-box is at most half the cell (area of the swept parameters) and
 // kept for the boxes that share it (bisection makes the sub-boxes dyadic, so few are
-// distinct; building one costs about as much as 100 boxes). Which systems a box reads
+// distinct). Which systems a box reads
 // depends on the box alone, so results do not depend on the cache.
 #pragma once
 
@@ -16,13 +16,8 @@
 #include <map>
 #include <memory>
 
-#include "model/kinematic_map.hpp"
 #include "search/case_systems.hpp"
 #include "search/joint_domain.hpp"
-#include "search/singular_cover.hpp"
-#include "systems/ball_system.hpp"
-#include "systems/cusp_system.hpp"
-#include "systems/map_readings.hpp"
 
 namespace thom {
 
