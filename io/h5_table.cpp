@@ -49,9 +49,13 @@ Handle parents_property() {
   return p;
 }
 
-Handle utf8_string_type() {
+// Strings are fixed-length: their bytes then sit in the (checksummed) attribute message.
+// A variable-length string lives in a global heap, which HDF5 reads without a checksum:
+// one damaged byte there crashed --resume (io/FORMAT.md, "HDF5 result file").
+Handle utf8_string_type(std::size_t bytes) {
   Handle t = check(H5Tcopy(H5T_C_S1), "string type");
-  H5Tset_size(t.get(), H5T_VARIABLE);
+  H5Tset_size(t.get(), bytes + 1);
+  H5Tset_strpad(t.get(), H5T_STR_NULLTERM);
   H5Tset_cset(t.get(), H5T_CSET_UTF8);
   return t;
 }
@@ -70,8 +74,9 @@ std::string shape_text(const std::vector<hsize_t>& d, bool first_free) {
 Handle create_file(const std::string& path) {
   Handle fapl = check(H5Pcreate(H5P_FILE_ACCESS), "property list");
   H5Pset_fclose_degree(fapl.get(), H5F_CLOSE_SEMI);
-  // The 1.8 file format at least: its object headers carry checksums.
-  H5Pset_libver_bounds(fapl.get(), H5F_LIBVER_V18, H5F_LIBVER_LATEST);
+  // The 1.10 file format at least: its object headers and chunk indexes carry checksums
+  // (1.8 indexes chunks with unchecksummed version-1 B-trees).
+  H5Pset_libver_bounds(fapl.get(), H5F_LIBVER_V110, H5F_LIBVER_LATEST);
   return check(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl.get()), "cannot create " + path);
 }
 
@@ -149,13 +154,12 @@ Table<T> read_table(hid_t file, const std::string& path, const std::vector<hsize
 }
 
 void write_attribute(hid_t file, const std::string& object, const std::string& name, const std::string& value) {
-  Handle type = utf8_string_type();
+  Handle type = utf8_string_type(value.size());
   Handle space = check(H5Screate(H5S_SCALAR), "dataspace");
   Handle a = check(H5Acreate_by_name(file, object.c_str(), name.c_str(), type.get(), space.get(), H5P_DEFAULT,
                                      H5P_DEFAULT, H5P_DEFAULT),
                    "cannot create attribute " + object + " " + name);
-  const char* p = value.c_str();
-  if (H5Awrite(a.get(), type.get(), &p) < 0) write_failed("cannot write attribute " + name);
+  if (H5Awrite(a.get(), type.get(), value.c_str()) < 0) write_failed("cannot write attribute " + name);
 }
 
 template <class T>
@@ -188,21 +192,21 @@ std::string read_string_attribute(hid_t file, const std::string& object, const s
   const std::string where = "attribute '" + name + "' of '" + object + "'";
   Handle stored(H5Aget_type(a.get()));
   if (!stored.valid() || H5Tget_class(stored.get()) != H5T_STRING) throw LayoutError(where + " is not a string");
-  if (H5Tis_variable_str(stored.get()) > 0) {
-    Handle type = utf8_string_type();
-    H5Tset_cset(type.get(), H5Tget_cset(stored.get()));
-    char* p = nullptr;
-    if (H5Aread(a.get(), type.get(), &p) < 0) throw LayoutError(where + " cannot be read");
-    std::string s = p ? p : "";
-    H5free_memory(p);
-    return s;
-  }
-  // Fixed-length strings (other writers): read the bytes, drop the padding.
+  // Refused unread: its bytes would come from the unchecksummed global heap.
+  if (H5Tis_variable_str(stored.get()) != 0)
+    throw LayoutError(where + " is a variable-length string (thom reads fixed-length strings only)");
+  // Read the bytes, drop the terminator and any padding.
   const std::size_t n = H5Tget_size(stored.get());
   std::string s(n, '\0');
   if (n > 0 && H5Aread(a.get(), stored.get(), s.data()) < 0) throw LayoutError(where + " cannot be read");
   s.erase(std::find(s.begin(), s.end(), '\0'), s.end());
   return s;
+}
+
+bool is_variable_string_attribute(hid_t file, const std::string& object, const std::string& name) {
+  Handle a = open_scalar_attribute(file, object, name);
+  Handle stored(H5Aget_type(a.get()));
+  return stored.valid() && H5Tget_class(stored.get()) == H5T_STRING && H5Tis_variable_str(stored.get()) > 0;
 }
 
 template <class T>

@@ -66,7 +66,9 @@ template <class T>
 void write_attribute(hid_t file, const std::string& object, const std::string& name, T value);
 
 bool has_attribute(hid_t file, const std::string& object, const std::string& name);
+/// Throws LayoutError for a variable-length string, whose bytes HDF5 reads unchecked.
 std::string read_string_attribute(hid_t file, const std::string& object, const std::string& name);
+bool is_variable_string_attribute(hid_t file, const std::string& object, const std::string& name);
 template <class T>
 T read_attribute(hid_t file, const std::string& object, const std::string& name);
 

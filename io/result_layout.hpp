@@ -17,7 +17,7 @@
 
 namespace thom {
 
-inline constexpr const char* kFormatName = "thom-1";
+inline constexpr const char* kFormatName = "thom-2";
 inline constexpr const char* kParameterNames = "d2,d3,d4,r2,r3,beta2,beta3";
 inline constexpr const char* kReasonMeaning = "0 at precision, 1 degenerate root, 2 on a border, 3 count may change in the cell, 4 internal motion, 5 at the floor";
 inline constexpr const char* kStatusMeaning = "0 proved, 1 boundary, 2 undecided, 3 refined";

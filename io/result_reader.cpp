@@ -231,6 +231,9 @@ RunRecord read_run_file(const std::string& path) {
   try {
     if (!h5::has_attribute(f.get(), "/", "format"))
       throw FileError(path + ": not a thom result file (no 'format' attribute)");
+    if (h5::is_variable_string_attribute(f.get(), "/", "format"))
+      throw FileError(path + ": not a thom result file of format '" + kFormatName + "' (its 'format' is a "
+                      "variable-length string, as in files of format thom-1 and of other writers)");
     const std::string format = h5::read_string_attribute(f.get(), "/", "format");
     if (format != kFormatName)
       throw FileError(path + ": not a thom result file (format '" + printable(format) + "', expected '" +

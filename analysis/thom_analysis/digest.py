@@ -28,11 +28,26 @@ def _number(value):
     return _entry(_tag(a.dtype), a.shape, little.tobytes())
 
 
+def attribute(obj, name):
+    """obj.attrs[name]; a variable-length value is refused unread: its bytes would come
+    from HDF5's global heap, which has no checksum (a damaged one crashes h5py)."""
+    if obj.attrs.get_id(name).dtype.kind == "O":
+        raise ValueError(f"attribute '{name}' of '{obj.name}' is a variable-length string "
+                         "(thom writes fixed-length strings)")
+    return obj.attrs[name]
+
+
+def write_string(obj, name, value):
+    """A string attribute as thom writes it: fixed-length UTF-8 (for tests that craft files)."""
+    data = value.encode("utf-8")
+    obj.attrs.create(name, np.array(data, dtype=h5py.string_dtype("utf-8", len(data) + 1)))
+
+
 def _attributes(obj, path, entries):
     for name in obj.attrs:
         if path == "/" and name == ATTRIBUTE:
             continue
-        value = obj.attrs[name]
+        value = attribute(obj, name)
         if isinstance(value, (str, bytes, np.bytes_)):
             data = value.encode("utf-8") if isinstance(value, str) else bytes(value).split(b"\0")[0]
             entries[f"{path}@{name}"] = _entry("s", (), data)
@@ -62,7 +77,7 @@ def content_digest(f):
 
 
 def stored_digest(f):
-    value = f.attrs.get(ATTRIBUTE)
+    value = attribute(f, ATTRIBUTE) if ATTRIBUTE in f.attrs else None
     if isinstance(value, bytes):
         value = value.decode("utf-8", "replace")
     return value
@@ -73,4 +88,4 @@ def seal(path):
     with h5py.File(path, "a") as f:
         if ATTRIBUTE in f.attrs:
             del f.attrs[ATTRIBUTE]
-        f.attrs[ATTRIBUTE] = content_digest(f)
+        write_string(f, ATTRIBUTE, content_digest(f))

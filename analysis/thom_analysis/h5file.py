@@ -15,7 +15,7 @@ import numpy as np
 
 from . import digest
 
-FORMAT = "thom-1"
+FORMAT = "thom-2"
 PARAMETER_NAMES = ("d2", "d3", "d4", "r2", "r3", "beta2", "beta3")
 DEFAULT_JOINT_BOX = ((-3.1415, 3.1415), (-3.1415, 3.1415))
 
@@ -129,7 +129,13 @@ def load(path):
 
 
 def _read(path, f):
-    attrs = {k: _decode(v) for k, v in f.attrs.items()}
+    try:
+        if "format" in f.attrs and f.attrs.get_id("format").dtype.kind == "O":
+            raise ThomFileError(path, f"not a thom result file of format '{FORMAT}' (its 'format' is a "
+                                "variable-length string, as in files of format thom-1 and of other writers)")
+        attrs = {k: _decode(digest.attribute(f, k)) for k in f.attrs}
+    except ValueError as e:
+        raise ThomFileError(path, f"damaged thom result file ({_one_line(e)})")
     fmt = attrs.get("format")
     if fmt is None:
         raise ThomFileError(path, f"not a thom result file (no 'format' attribute, expected '{FORMAT}')")
@@ -171,7 +177,7 @@ def _read_sweep(path, f):
     for name, value in vars(sweep).items():
         if len(value) != cells:
             raise ThomFileError(path, f"dataset /sweep/{name} has {len(value)} rows, /sweep/params has {cells}")
-    names = _decode(f["/sweep/params"].attrs.get("names", ""))
+    names = _decode(f["/sweep/params"].attrs.get("names", ""))  # the digest refused variable-length strings
     sweep.names = [n.strip() for n in str(names).split(",") if n.strip()]
     if len(sweep.names) != params.shape[1]:
         raise ThomFileError(path, f"attribute names of /sweep/params ('{names}') does not name its {params.shape[1]} parameters")

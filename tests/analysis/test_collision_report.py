@@ -59,7 +59,7 @@ def test_joint_picture_shows_the_paving(files):
         assert _patches(fig, collision.GIDS["colliding"]) == len(f["/collision/colliding/box"])
         assert _patches(fig, collision.GIDS["undecided"]) == len(f["/collision/undecided/box"])
         assert _patches(fig, collision.GIDS["chain"]) == len(f["/posture_change/chain"]) > 0
-        assert f["/posture_change"].attrs["verdict"] == "yes"
+        assert f["/posture_change"].attrs["verdict"] == b"yes"
     lines = [l for ax in fig.axes for l in ax.lines if l.get_gid() == collision.GIDS["paths"]]
     assert len(lines) == 2
     cusps = [s for ax in fig.axes for s in ax.collections if s.get_gid() == collision.GIDS["cusps"]]

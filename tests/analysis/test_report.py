@@ -164,6 +164,11 @@ def bad_files(good):
     shutil.copy(good, made["no_cusps"])
     with h5py.File(made["no_cusps"], "a") as f:
         del f["/cusps/joint"]
+    # h5py's default string: variable-length, in HDF5's unchecksummed global heap.
+    made["variable_string"] = os.path.join(d, "variable_string.h5")
+    shutil.copy(good, made["variable_string"])
+    with h5py.File(made["variable_string"], "a") as f:
+        f.attrs["status"] = "complete"
     return made
 
 

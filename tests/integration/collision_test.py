@@ -41,8 +41,8 @@ def fail(msg):
 def contents(path):
     with h5py.File(path, "r") as f:
         out = {name: f[name][()] for name in COMPARED}
-        out["verdict"] = f["posture_change"].attrs["verdict"]
-        out["status"] = f.attrs["status"]
+        out["verdict"] = f["posture_change"].attrs["verdict"].decode()
+        out["status"] = f.attrs["status"].decode()
         out["boxes"] = f["collision"].attrs["boxes"]
     return out
 

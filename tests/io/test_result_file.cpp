@@ -13,6 +13,7 @@
 
 #include "io/h5_digest.hpp"
 #include "io/h5_handle.hpp"
+#include "io/h5_table.hpp"
 #include "io/result_file.hpp"
 #include "io/sha256.hpp"
 #include "io/stored_config.hpp"
@@ -220,13 +221,13 @@ TEST_F(ResultFile, RefusesOtherFormatNames) {
     H5Tset_size(type, 6);
     const hid_t space = H5Screate(H5S_SCALAR);
     const hid_t a = H5Acreate2(f, "format", type, space, H5P_DEFAULT, H5P_DEFAULT);
-    H5Awrite(a, type, "thom-2");
+    H5Awrite(a, type, "thom-9");
     H5Aclose(a);
     H5Sclose(space);
     H5Tclose(type);
     ASSERT_GE(H5Fclose(f), 0);
   }
-  expect_refused(file, "format 'thom-2'");
+  expect_refused(file, "format 'thom-9'");
 }
 
 // A thom file with one dataset unlinked: named in the refusal.
@@ -359,24 +360,21 @@ void edit_file(const std::string& file, F&& edit, bool reseal = false) {
   edit(f);
   if (reseal) {
     H5Adelete(f, h5::kDigestAttribute);
-    const std::string d = h5::content_digest(f);
-    const hid_t type = H5Tcopy(H5T_C_S1);
-    H5Tset_size(type, H5T_VARIABLE);
-    H5Tset_cset(type, H5T_CSET_UTF8);
-    const hid_t space = H5Screate(H5S_SCALAR);
-    const hid_t a = H5Acreate2(f, h5::kDigestAttribute, type, space, H5P_DEFAULT, H5P_DEFAULT);
-    const char* p = d.c_str();
-    H5Awrite(a, type, &p);
-    H5Aclose(a), H5Sclose(space), H5Tclose(type);
+    h5::write_attribute(f, "/", h5::kDigestAttribute, h5::content_digest(f));
   }
   ASSERT_GE(H5Fclose(f), 0);
 }
 
 void set_string_attribute(hid_t f, const char* name, const std::string& value) {
   H5Adelete(f, name);
+  h5::write_attribute(f, "/", name, value);
+}
+
+// A string as other writers store it (h5py's default): variable-length, in the global heap.
+void set_variable_string_attribute(hid_t f, const char* name, const std::string& value) {
+  H5Adelete(f, name);
   const hid_t type = H5Tcopy(H5T_C_S1);
   H5Tset_size(type, H5T_VARIABLE);
-  H5Tset_cset(type, H5T_CSET_UTF8);
   const hid_t space = H5Screate(H5S_SCALAR);
   const hid_t a = H5Acreate2(f, name, type, space, H5P_DEFAULT, H5P_DEFAULT);
   const char* p = value.c_str();
@@ -391,15 +389,7 @@ TEST_F(ResultFile, EveryFileCarriesTheDigestOfItsContent) {
   write_run_file(file, samples::interrupted_sweep_record());
   const hid_t f = H5Fopen(file.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
   ASSERT_GE(f, 0);
-  const std::string stored = [&] {
-    const hid_t a = H5Aopen(f, h5::kDigestAttribute, H5P_DEFAULT);
-    const hid_t t = H5Aget_type(a);
-    char* p = nullptr;
-    H5Aread(a, t, &p);
-    std::string s = p;
-    H5free_memory(p), H5Tclose(t), H5Aclose(a);
-    return s;
-  }();
+  const std::string stored = h5::read_string_attribute(f, "/", h5::kDigestAttribute);
   EXPECT_EQ(stored.rfind("sha256:", 0), 0u);
   EXPECT_EQ(stored.size(), 7u + 64u);
   EXPECT_EQ(h5::content_digest(f), stored);
@@ -444,6 +434,51 @@ TEST_F(ResultFile, RefusesFilesWithoutADigestAndCompleteFilesWithWorkLeft) {
   write_run_file(done, samples::interrupted_sweep_record());
   edit_file(done, [](hid_t f) { set_string_attribute(f, "status", "complete"); }, true);
   expect_refused(done, "status is 'complete' but");
+}
+
+// Before: strings were variable-length, kept in HDF5's global heap, which has no checksum;
+// one flipped bit there crashed --resume and thom_report (a CI run met it). Now every byte
+// of metadata is checksummed: no global heap, no version-1 B-tree (unchecksummed chunk index).
+TEST_F(ResultFile, EveryByteOfMetadataIsChecksummed) {
+  const std::string file = path("m.h5");
+  write_run_file(file, samples::interrupted_sweep_record());
+  const std::string bytes = read_bytes(file);
+  EXPECT_EQ(bytes.find("GCOL"), std::string::npos) << "a global heap collection";
+  EXPECT_EQ(bytes.find("TREE"), std::string::npos) << "a version-1 B-tree";
+  EXPECT_NE(bytes.find("OHDR"), std::string::npos) << "no version-2 object header: not the format expected";
+}
+
+// A variable-length string is refused unread, the 'format' of a thom-1 file by name.
+TEST_F(ResultFile, RefusesVariableLengthStringsUnread) {
+  const std::string status = path("status.h5"), format = path("format.h5");
+  for (const std::string& f : {status, format}) write_run_file(f, samples::interrupted_sweep_record());
+  edit_file(status, [](hid_t f) { set_variable_string_attribute(f, "status", "interrupted"); });
+  expect_refused(status, "attribute 'status' of '/' is a variable-length string");
+  edit_file(format, [](hid_t f) { set_variable_string_attribute(f, "format", "thom-1"); });
+  expect_refused(format, "its 'format' is a variable-length string");
+}
+
+// One bit flipped at seeded places all over a file: refused or read, never a crash or a hang.
+TEST_F(ResultFile, SurvivesFlippedBitsAnywhere) {
+  const std::string good = path("good.h5"), bad = path("bad.h5");
+  write_run_file(good, samples::interrupted_sweep_record());
+  const std::string bytes = read_bytes(good);
+  std::mt19937 rng(17);
+  int refused = 0;
+  const int flips = 400;
+  for (int i = 0; i < flips; ++i) {
+    std::string b = bytes;
+    const std::size_t at = std::uniform_int_distribution<std::size_t>(0, b.size() - 1)(rng);
+    b[at] = static_cast<char>(b[at] ^ (1 << std::uniform_int_distribution<int>(0, 7)(rng)));
+    write_bytes(bad, b);
+    try {
+      read_run_file(bad);
+    } catch (const FileError&) {
+      ++refused;
+    }
+  }
+  // Many bytes of an HDF5 file are unused space; a flip there changes nothing.
+  EXPECT_GE(refused, flips / 4);
 }
 
 TEST_F(ResultFile, StoredConfigIsNamedByTheResultFileAndMustMatchItsCells) {

@@ -314,13 +314,13 @@ def test_item5_edited_result_files_are_refused(work):
 
     def set_config(text):
         def fn(f):
-            f.attrs["config"] = text
+            digest.write_string(f, "config", text)
         return fn
 
     config = open(os.path.join(work, "job.cfg")).read()
     cases = {
         "r2.h5": set_config(config.replace("r2 = 0.5", "r2 = 0.9")),
-        "status.h5": lambda f: f.attrs.__setitem__("status", "complete"),
+        "status.h5": lambda f: digest.write_string(f, "status", "complete"),
         "parameters.h5": lambda f: f["parameters"].__setitem__((3, 1), 0.9),
         # A sweep's cells go out whole: its checkpoint is the grid's progress and the cells.
         "checkpoint.h5": lambda f: f["checkpoint"].attrs.__setitem__("grid_next", f["checkpoint"].attrs["grid_next"] - 1),
@@ -341,7 +341,7 @@ def test_item5_edited_result_files_are_refused(work):
     line = refused(run(["--resume", path, "--quiet"]), [path + "[config]:5: key 'r2'"])
     assert "job.cfg" not in line, line
     # A status 'complete' with work left (resealed) is refused too.
-    path = variant("resealed_status.h5", lambda f: f.attrs.__setitem__("status", "complete"), reseal=True)
+    path = variant("resealed_status.h5", lambda f: digest.write_string(f, "status", "complete"), reseal=True)
     refused(run(["--resume", path, "--quiet"]), [path, "complete"])
 
     # The untouched file resumes (and stops again on SIGTERM).

@@ -77,7 +77,7 @@ def state(path):
         with h5py.File(path, "r") as f:
             c = f["checkpoint"].attrs
             grid = int(c["grid_end"]) - int(c["grid_next"]) if "grid_end" in c else 0
-            return f.attrs["status"], len(f["checkpoint/items"]) + int((f["cells/complete"][()] == 0).sum()) + grid
+            return f.attrs["status"].decode(), len(f["checkpoint/items"]) + int((f["cells/complete"][()] == 0).sum()) + grid
     except (OSError, KeyError):
         return None
 

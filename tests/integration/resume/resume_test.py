@@ -33,7 +33,7 @@ SWEEP_SCENARIOS = SCENARIOS + [("designs", [DESIGNS], 2)]
 
 def designs_open_and_done(f):
     open_designs = int(((f["cells/role"][()] == 1) & (f["cells/complete"][()] == 0)).sum())
-    return f.attrs["status"] == "running" and open_designs > 0 and len(f["verify/cell"]) > 0
+    return f.attrs["status"] == b"running" and open_designs > 0 and len(f["verify/cell"]) > 0
 
 
 def run_to_end(thom, mpiexec, args, log, what, ranks=RANKS):

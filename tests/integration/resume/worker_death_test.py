@@ -45,7 +45,7 @@ def run(thom, mpiexec, cfg, workdir):
     # Kill once some cells are done while much is still pending (both workers busy).
     def midway(f):
         done = int(f["cells/complete"][()].sum())
-        return f.attrs["status"] == "running" and done >= 2 and jobs.state(out)[1] >= 8
+        return f.attrs["status"] == b"running" and done >= 2 and jobs.state(out)[1] >= 8
     jobs.wait_for_file(proc, out, midway, 60, "run with 3 ranks")
     victims = [pid for pid in jobs.session_pids(proc.pid) if rank_of(pid) == VICTIM]
     if len(victims) != 1:
