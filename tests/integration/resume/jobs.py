@@ -19,6 +19,10 @@ class TestFailure(Exception):
     pass
 
 
+class JobTooShort(TestFailure):
+    """The job ended before the moment to interrupt it came: a missed moment, not a wrong result."""
+
+
 def start(mpiexec, ranks, args, log_path):
     """mpirun -np RANKS ARGS in a new session (its id is the returned process's pid)."""
     cmd = [mpiexec, "--oversubscribe", "-np", str(ranks)] + args
@@ -101,7 +105,7 @@ def wait_for(proc, path, ready, timeout, what):
         if s is not None and ready(*s):
             return s
         if proc.poll() is not None:
-            raise TestFailure(f"{what}: the job ended (status {proc.returncode}, file state {state(path)}) "
+            raise JobTooShort(f"{what}: the job ended (status {proc.returncode}, file state {state(path)}) "
                               "before the moment to interrupt it; the job is too short")
         time.sleep(0.002)
     kill_job(proc)

@@ -68,12 +68,27 @@ def run_and_kill(thom, mpiexec, args, out, fraction, log, what):
         raise jobs.TestFailure(f"{what}: file status {status!r} after SIGKILL, expected 'running'")
 
 
+# A short job on a fast or idle machine can end before a kill's moment (the poll saw the
+# file too late, and the next run had too little left): the scenario starts again.
+ATTEMPTS = 4
+
+
 def scenario(thom, mpiexec, cfg, workdir, job, name, fractions, final_ranks):
     out = os.path.join(workdir, f"{job}_{name}.h5")
-    args = [cfg, "-o", out]
-    for k, fraction in enumerate(fractions):
-        run_and_kill(thom, mpiexec, args, out, fraction, f"{out}.run{k}.log", f"{job}/{name} run {k}")
-        args = ["--resume", out]
+    for attempt in range(1, ATTEMPTS + 1):
+        if os.path.exists(out):
+            os.remove(out)
+        args = [cfg, "-o", out]
+        try:
+            for k, fraction in enumerate(fractions):
+                run_and_kill(thom, mpiexec, args, out, fraction, f"{out}.run{k}.log", f"{job}/{name} run {k}")
+                args = ["--resume", out]
+        except jobs.JobTooShort as e:
+            if attempt == ATTEMPTS:
+                raise
+            print(f"  {job}/{name}: moment missed ({e}); attempt {attempt + 1}")
+            continue
+        break
     run_to_end(thom, mpiexec, args, f"{out}.final.log", f"{job}/{name} final resume", final_ranks)
     return out
 
