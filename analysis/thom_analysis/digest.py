@@ -28,10 +28,15 @@ def _number(value):
     return _entry(_tag(a.dtype), a.shape, little.tobytes())
 
 
+def is_variable(obj, name):
+    """True for a variable-length attribute (read without touching its value)."""
+    return obj.attrs.get_id(name).dtype.kind == "O"
+
+
 def attribute(obj, name):
     """obj.attrs[name]; a variable-length value is refused unread: its bytes would come
     from HDF5's global heap, which has no checksum (a damaged one crashes h5py)."""
-    if obj.attrs.get_id(name).dtype.kind == "O":
+    if is_variable(obj, name):
         raise ValueError(f"attribute '{name}' of '{obj.name}' is a variable-length string "
                          "(thom writes fixed-length strings)")
     return obj.attrs[name]

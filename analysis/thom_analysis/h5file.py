@@ -130,7 +130,7 @@ def load(path):
 
 def _read(path, f):
     try:
-        if "format" in f.attrs and f.attrs.get_id("format").dtype.kind == "O":
+        if "format" in f.attrs and digest.is_variable(f, "format"):
             raise ThomFileError(path, f"not a thom result file of format '{FORMAT}' (its 'format' is a "
                                 "variable-length string, as in files of format thom-1 and of other writers)")
         attrs = {k: _decode(digest.attribute(f, k)) for k in f.attrs}
