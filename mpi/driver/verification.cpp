@@ -27,15 +27,18 @@ std::uint64_t seed_of(const Parameters& cell) {
   return state;
 }
 
-// A double in [l, h]: l + (h - l)·u with u uniform on the 2^53 doubles k·2^-53 of [0, 1),
-// rounded to nearest (whatever mode the caller runs in) and kept inside [l, h].
-double draw(std::uint64_t& state, double l, double h) {
-  const double u = static_cast<double>(splitmix(state) >> 11) * 0x1p-53;
+// l + (h - l)·u rounded to nearest (whatever mode the caller runs in), kept inside [l, h].
+double between(double l, double h, double u) {
   const int saved = std::fegetround();
   std::fesetround(FE_TONEAREST);
   const double x = l + (h - l) * u;
   std::fesetround(saved);
   return std::clamp(x, l, h);
+}
+
+// A double in [l, h], u uniform on the 2^53 doubles k·2^-53 of [0, 1).
+double draw(std::uint64_t& state, double l, double h) {
+  return between(l, h, static_cast<double>(splitmix(state) >> 11) * 0x1p-53);
 }
 
 std::vector<Parameters> draw_designs(const Parameters& cell, const SweepSpec& spec, int n, std::uint64_t state,
@@ -53,6 +56,28 @@ std::vector<Parameters> draw_designs(const Parameters& cell, const SweepSpec& sp
   return designs;
 }
 
+// The corners of the cell's swept ranges, moved in by `margin` of each range, in pairs of
+// opposite corners: 0 and its complement, 1 and its complement, … (bit j of a corner's
+// number: axis j at its upper end).
+std::vector<Parameters> corner_designs(const Parameters& cell, const SweepSpec& spec, int n, double margin) {
+  const int k = static_cast<int>(spec.axes.size());
+  if (k == 0) return {};
+  const unsigned all = (1u << k) - 1;
+  std::vector<Parameters> designs;
+  for (unsigned pair = 0; pair <= all / 2 && static_cast<int>(designs.size()) < n; ++pair)
+    for (const unsigned corner : {pair, all ^ pair}) {
+      if (static_cast<int>(designs.size()) == n) break;
+      Parameters d = cell;
+      for (int j = 0; j < k; ++j) {
+        const int p = spec.axes[j].parameter;
+        const double x = between(lo(cell[p]), hi(cell[p]), (corner >> j & 1u) ? 1.0 - margin : margin);
+        d[p] = Interval(x, x, true);
+      }
+      designs.push_back(d);
+    }
+  return designs;
+}
+
 }  // namespace
 
 std::vector<Parameters> verification_designs(const Parameters& cell, const SweepSpec& spec, int n) {
@@ -60,8 +85,11 @@ std::vector<Parameters> verification_designs(const Parameters& cell, const Sweep
 }
 
 std::vector<Parameters> witness_designs(const Parameters& cell, const SweepSpec& spec, int n) {
+  std::vector<Parameters> designs = corner_designs(cell, spec, n, kWitnessMargin);
   std::uint64_t mixed = seed_of(cell) ^ 0x7769'746e'6573'7365ull;  // "witnesse"
-  return draw_designs(cell, spec, n, splitmix(mixed), 0.05);
+  const int more = n - static_cast<int>(designs.size());
+  for (Parameters& d : draw_designs(cell, spec, more, splitmix(mixed), kWitnessMargin)) designs.push_back(d);
+  return designs;
 }
 
 SearchSettings cell_settings(const JobConfig& config, CellRole role) {

@@ -17,10 +17,17 @@ namespace thom {
 /// seeded with the bits of the cell's bounds, so the designs depend on the cell alone
 /// (not on the rank count, the order cells finish in, or a resume).
 std::vector<Parameters> verification_designs(const Parameters& cell, const SweepSpec& spec, int n);
-/// The `n` witnesses of a boundary leaf ([sweep] witnesses): drawn as verification_designs
-/// but from another stream, and kept away from the leaf's faces (the middle 90% of each
-/// swept range), where a neighbouring leaf's class may hold.
+/// The `n` witnesses of a boundary leaf ([sweep] witnesses), kept away from the leaf's
+/// faces by kWitnessMargin of each swept range (there a neighbouring leaf's class may
+/// hold): first its corners, in pairs of opposite corners (2 of them for n = 2, all four
+/// of a 2-D leaf for n = 4), then designs drawn as verification_designs but from another
+/// stream. A class change along a curve that crosses the leaf from face to face leaves
+/// corners on both of its sides (unless it cuts one off within the margin), so with
+/// n ≥ 2^(swept axes) witnesses on both sides are drawn whatever its direction; random
+/// designs may all fall on one side (the onset d4 = d3 crosses the leaves of a symmetric
+/// grid through two corners: only the other two are on its two sides).
 std::vector<Parameters> witness_designs(const Parameters& cell, const SweepSpec& spec, int n);
+inline constexpr double kWitnessMargin = 0.05;
 
 /// The settings a cell of `role` is searched with: the job's; for a verification design
 /// or a witness

@@ -2,7 +2,9 @@
 
 namespace thom {
 
+ParameterSystems::ParameterSystems(const Parameters& params) : map(params), cusp(map), ball(map), readings(map) {}
+
 CaseSystems::CaseSystems(const Parameters& params, int cover_depth)
-    : map(params), cusp(map), ball(map), readings(map), pair(readings), cover(readings, cover_depth) {}
+    : ParameterSystems(params), pair(readings), cover(readings, cover_depth) {}
 
 }  // namespace thom

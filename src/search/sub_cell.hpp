@@ -21,15 +21,6 @@
 
 namespace thom {
 
-/// The systems both continuation searches read for one parameter box.
-struct ParameterSystems {
-  explicit ParameterSystems(const Parameters& p) : map(p), cusp(map), ball(map), readings(map) {}
-  KinematicMap map;
-  CuspSystem cusp;
-  BallSystem ball;
-  MapReadings readings;
-};
-
 /// What a continuation search reads on one box: systems valid for every parameter of
 /// the box (read on its sub-box with OnSubBox, Deviations), the cell's singular-set cover
 /// (it encloses {σ = 0} for every parameter of the cell, so of the sub-box) and domain.

@@ -119,6 +119,49 @@ TEST(VerificationDesigns, InsideTheCellExactAndDeterministic) {
   EXPECT_TRUE(verification_designs(cell, c.sweep, 0).empty());
 }
 
+TEST(WitnessDesigns, CornersFirstInOppositePairsThenDrawnInsideTheMargin) {
+  const JobConfig c = parse_config("w.cfg", kSweep + "r3 = [0, 0.5] / 2\n");
+  Parameters cell = c.manipulator;
+  cell.d3 = Interval(1.1, 1.3, true);
+  cell.r3 = Interval(0.0, 0.25, true);
+  const double m3 = kWitnessMargin * 0.2, mr = kWitnessMargin * 0.25;
+  const std::vector<Parameters> w = witness_designs(cell, c.sweep, 9);
+  ASSERT_EQ(w.size(), 9u);
+  // Corners k and 3 − k side by side: (low, low), (high, high), (high, low), (low, high).
+  const double lo3 = 1.1 + m3, hi3 = 1.3 - m3, lor = mr, hir = 0.25 - mr;
+  const double corners[4][2] = {{lo3, lor}, {hi3, hir}, {hi3, lor}, {lo3, hir}};
+  for (int k = 0; k < 4; ++k) {
+    EXPECT_NEAR(lo(w[k].d3), corners[k][0], 1e-15) << k;
+    EXPECT_NEAR(lo(w[k].r3), corners[k][1], 1e-15) << k;
+  }
+  for (const Parameters& d : w) {
+    for (const int p : {1, 4}) {  // swept: single doubles in the middle 90% of the leaf
+      EXPECT_EQ(lo(d[p]), hi(d[p]));
+      EXPECT_GE(lo(d[p]), lo(cell[p]) + 0.999 * kWitnessMargin * width(cell[p]));
+      EXPECT_LE(hi(d[p]), hi(cell[p]) - 0.999 * kWitnessMargin * width(cell[p]));
+    }
+    for (const int p : {0, 2, 3, 5, 6}) EXPECT_EQ(bits(lo(d[p])), bits(lo(cell[p])));
+  }
+  // Past the corners, designs of the leaf's own stream: distinct, not corners.
+  for (int k = 4; k < 9; ++k)
+    for (int j = 0; j < k; ++j) EXPECT_FALSE(lo(w[k].d3) == lo(w[j].d3) && lo(w[k].r3) == lo(w[j].r3)) << k;
+  // Fewer witnesses: a prefix (2: one pair of opposite corners), the same in any rounding mode.
+  std::fesetround(FE_DOWNWARD);
+  const std::vector<Parameters> two = witness_designs(cell, c.sweep, 2);
+  std::fesetround(FE_TONEAREST);
+  ASSERT_EQ(two.size(), 2u);
+  for (int k = 0; k < 2; ++k)
+    for (int p = 0; p < 7; ++p) EXPECT_EQ(bits(lo(two[k][p])), bits(lo(w[k][p])));
+  // One swept axis: its two ends, then drawn designs.
+  const JobConfig one = parse_config("w1.cfg", kSweep);
+  const std::vector<Parameters> line = witness_designs(cell, one.sweep, 3);
+  EXPECT_NEAR(lo(line[0].d3), lo3, 1e-15);
+  EXPECT_NEAR(lo(line[1].d3), hi3, 1e-15);
+  EXPECT_GT(lo(line[2].d3), lo3);
+  EXPECT_LT(lo(line[2].d3), hi3);
+  EXPECT_TRUE(witness_designs(cell, c.sweep, 0).empty());
+}
+
 TEST(VerificationDesigns, SettingsOfAVerificationCell) {
   const JobConfig c = sweep_config(2);
   const SearchSettings sweep = cell_settings(c, CellRole::Sweep);

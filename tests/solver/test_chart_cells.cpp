@@ -100,16 +100,24 @@ INSTANTIATE_TEST_SUITE_P(ChartR2Half, ChartCell, ::testing::ValuesIn(kCells),
                          [](const auto& info) { return info.param.name; });
 
 // Around the onset of internal motion (d3 = d4) and the cusp-count changes near it, cusps
-// only: every leaf is a boundary; those certified must be so for the oracle too.
+// only: every leaf is a boundary; those certified must be so for the oracle too, and every
+// leaf the onset crosses is certified (witnesses at its corners).
 TEST(BoundaryLeaves, CertifiedBoundariesHaveTwoDesignsThatTheOracleSeparates) {
   const thom::JobConfig c = thom::parse_config("onset.cfg", sweep_text("[0.4, 0.6] / 2", "[0.4, 0.6] / 2", false, 1, 4));
   const thom::RunRecord run = thom::drive::finished(c);
   const std::vector<thom::BoundaryRecord> leaves = thom::certify_boundaries(run);
   ASSERT_FALSE(leaves.empty());
-  std::size_t certified = 0;
+  std::size_t certified = 0, straddling = 0;
   for (const thom::BoundaryRecord& b : leaves) {
     EXPECT_EQ(run.cells[b.cell].status, thom::CellStatus::Boundary);
     EXPECT_EQ(b.drawn, 4);
+    // A leaf the onset crosses has witnesses on both of its sides (two corners of four).
+    const thom::Parameters& p = run.cells[b.cell].params;
+    if (thom::lo(p.d4) < thom::hi(p.d3) && thom::lo(p.d3) < thom::hi(p.d4)) {
+      EXPECT_TRUE(run.cells[b.cell].internal_motion.may_straddle());
+      ++straddling;
+      EXPECT_EQ(b.verdict, thom::BoundaryVerdict::Certified) << "cell " << b.cell << " straddles d4 = d3";
+    }
     if (b.verdict != thom::BoundaryVerdict::Certified) continue;
     ++certified;
     int checked = 0;
@@ -130,7 +138,9 @@ TEST(BoundaryLeaves, CertifiedBoundariesHaveTwoDesignsThatTheOracleSeparates) {
     EXPECT_NE(classes[0], classes[1]) << "cell " << b.cell << ": the oracle finds one class at both witnesses";
   }
   EXPECT_GT(certified, 0u);
-  std::cout << leaves.size() << " boundary leaves, " << certified << " certified" << std::endl;
+  EXPECT_GT(straddling, 0u);
+  std::cout << leaves.size() << " boundary leaves, " << certified << " certified, " << straddling
+            << " straddling the onset" << std::endl;
 }
 
 }  // namespace

@@ -41,7 +41,10 @@ def run(thom, mpiexec, cfg, workdir):
 
     out = os.path.join(workdir, "died.h5")
     log = out + ".log"
-    proc = jobs.start(mpiexec, 3, [thom, cfg, "-o", out, "--quiet"], log)
+    # When a rank dies, mpirun sends SIGTERM to the others and SIGKILL 1 s later (Open MPI's
+    # odls_base_sigkill_timeout): on a loaded machine that can cut the master's last
+    # checkpoint short (seen under ctest -j2). The master's part is tested with time to do it.
+    proc = jobs.start(mpiexec, 3, ["--mca", "odls_base_sigkill_timeout", "20", thom, cfg, "-o", out, "--quiet"], log)
     # Kill once some cells are done while much is still pending (both workers busy).
     def midway(f):
         done = int(f["cells/complete"][()].sum())
