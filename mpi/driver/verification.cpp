@@ -56,10 +56,13 @@ std::vector<Parameters> draw_designs(const Parameters& cell, const SweepSpec& sp
   return designs;
 }
 
-// The corners of the cell's swept ranges, moved in by `margin` of each range, in pairs of
-// opposite corners: 0 and its complement, 1 and its complement, … (bit j of a corner's
-// number: axis j at its upper end).
-std::vector<Parameters> corner_designs(const Parameters& cell, const SweepSpec& spec, int n, double margin) {
+// Designs near the corners of the cell's swept ranges, in pairs of opposite corners: 0
+// and its complement, 1 and its complement, … (bit j of a corner's number: axis j at its
+// upper end). Each coordinate is drawn between `margin` and twice `margin` of its range
+// from its face: never exactly at a corner, where a symmetric grid puts special designs
+// (a square leaf's corners (a, a) lie on the onset d4 = d3, where the lines are double).
+std::vector<Parameters> corner_designs(const Parameters& cell, const SweepSpec& spec, int n, std::uint64_t& state,
+                                       double margin) {
   const int k = static_cast<int>(spec.axes.size());
   if (k == 0) return {};
   const unsigned all = (1u << k) - 1;
@@ -70,7 +73,8 @@ std::vector<Parameters> corner_designs(const Parameters& cell, const SweepSpec& 
       Parameters d = cell;
       for (int j = 0; j < k; ++j) {
         const int p = spec.axes[j].parameter;
-        const double x = between(lo(cell[p]), hi(cell[p]), (corner >> j & 1u) ? 1.0 - margin : margin);
+        const double in = draw(state, margin, 2.0 * margin);
+        const double x = between(lo(cell[p]), hi(cell[p]), (corner >> j & 1u) ? 1.0 - in : in);
         d[p] = Interval(x, x, true);
       }
       designs.push_back(d);
@@ -85,10 +89,11 @@ std::vector<Parameters> verification_designs(const Parameters& cell, const Sweep
 }
 
 std::vector<Parameters> witness_designs(const Parameters& cell, const SweepSpec& spec, int n) {
-  std::vector<Parameters> designs = corner_designs(cell, spec, n, kWitnessMargin);
   std::uint64_t mixed = seed_of(cell) ^ 0x7769'746e'6573'7365ull;  // "witnesse"
+  std::uint64_t state = splitmix(mixed);
+  std::vector<Parameters> designs = corner_designs(cell, spec, n, state, kWitnessMargin);
   const int more = n - static_cast<int>(designs.size());
-  for (Parameters& d : draw_designs(cell, spec, more, splitmix(mixed), kWitnessMargin)) designs.push_back(d);
+  for (Parameters& d : draw_designs(cell, spec, more, state, kWitnessMargin)) designs.push_back(d);
   return designs;
 }
 

@@ -19,13 +19,15 @@ namespace thom {
 std::vector<Parameters> verification_designs(const Parameters& cell, const SweepSpec& spec, int n);
 /// The `n` witnesses of a boundary leaf ([sweep] witnesses), kept away from the leaf's
 /// faces by kWitnessMargin of each swept range (there a neighbouring leaf's class may
-/// hold): first its corners, in pairs of opposite corners (2 of them for n = 2, all four
-/// of a 2-D leaf for n = 4), then designs drawn as verification_designs but from another
+/// hold): first one near each of its corners (each coordinate drawn between 1 and 2
+/// margins from its face), in pairs of opposite corners (2 of them for n = 2, all four
+/// of a 2-D leaf for n = 4), then designs drawn as verification_designs, from the same
 /// stream. A class change along a curve that crosses the leaf from face to face leaves
-/// corners on both of its sides (unless it cuts one off within the margin), so with
+/// corners on both of its sides (unless it cuts one off within 2 margins), so with
 /// n ≥ 2^(swept axes) witnesses on both sides are drawn whatever its direction; random
 /// designs may all fall on one side (the onset d4 = d3 crosses the leaves of a symmetric
-/// grid through two corners: only the other two are on its two sides).
+/// grid through two corners: only the other two are on its two sides). The draws keep
+/// witnesses off the special designs of a grid (exact corners, d4 = d3).
 std::vector<Parameters> witness_designs(const Parameters& cell, const SweepSpec& spec, int n);
 inline constexpr double kWitnessMargin = 0.05;
 

@@ -119,31 +119,35 @@ TEST(VerificationDesigns, InsideTheCellExactAndDeterministic) {
   EXPECT_TRUE(verification_designs(cell, c.sweep, 0).empty());
 }
 
-TEST(WitnessDesigns, CornersFirstInOppositePairsThenDrawnInsideTheMargin) {
+TEST(WitnessDesigns, NearTheCornersFirstInOppositePairsThenDrawnInsideTheMargin) {
   const JobConfig c = parse_config("w.cfg", kSweep + "r3 = [0, 0.5] / 2\n");
   Parameters cell = c.manipulator;
   cell.d3 = Interval(1.1, 1.3, true);
   cell.r3 = Interval(0.0, 0.25, true);
-  const double m3 = kWitnessMargin * 0.2, mr = kWitnessMargin * 0.25;
   const std::vector<Parameters> w = witness_designs(cell, c.sweep, 9);
   ASSERT_EQ(w.size(), 9u);
-  // Corners k and 3 − k side by side: (low, low), (high, high), (high, low), (low, high).
-  const double lo3 = 1.1 + m3, hi3 = 1.3 - m3, lor = mr, hir = 0.25 - mr;
-  const double corners[4][2] = {{lo3, lor}, {hi3, hir}, {hi3, lor}, {lo3, hir}};
-  for (int k = 0; k < 4; ++k) {
-    EXPECT_NEAR(lo(w[k].d3), corners[k][0], 1e-15) << k;
-    EXPECT_NEAR(lo(w[k].r3), corners[k][1], 1e-15) << k;
-  }
+  // Where a coordinate lies, in margins from the low face (0 … 1/kWitnessMargin).
+  auto margins = [&](const Parameters& d, int p) { return (lo(d[p]) - lo(cell[p])) / width(cell[p]) / kWitnessMargin; };
+  const int n = static_cast<int>(1.0 / kWitnessMargin + 0.5);
+  // Corners k and 3 − k side by side: (low, low), (high, high), (high, low), (low, high);
+  // each coordinate 1 to 2 margins from its face.
+  const bool high[4][2] = {{false, false}, {true, true}, {true, false}, {false, true}};
+  for (int k = 0; k < 4; ++k)
+    for (int j = 0; j < 2; ++j) {
+      const double m = margins(w[k], j == 0 ? 1 : 4);
+      EXPECT_GE(high[k][j] ? n - m : m, 1.0 - 1e-9) << k << ", " << j;
+      EXPECT_LE(high[k][j] ? n - m : m, 2.0 + 1e-9) << k << ", " << j;
+    }
   for (const Parameters& d : w) {
     for (const int p : {1, 4}) {  // swept: single doubles in the middle 90% of the leaf
       EXPECT_EQ(lo(d[p]), hi(d[p]));
-      EXPECT_GE(lo(d[p]), lo(cell[p]) + 0.999 * kWitnessMargin * width(cell[p]));
-      EXPECT_LE(hi(d[p]), hi(cell[p]) - 0.999 * kWitnessMargin * width(cell[p]));
+      EXPECT_GE(margins(d, p), 1.0 - 1e-9);
+      EXPECT_LE(margins(d, p), n - 1.0 + 1e-9);
     }
     for (const int p : {0, 2, 3, 5, 6}) EXPECT_EQ(bits(lo(d[p])), bits(lo(cell[p])));
   }
-  // Past the corners, designs of the leaf's own stream: distinct, not corners.
-  for (int k = 4; k < 9; ++k)
+  // Every witness its own design.
+  for (int k = 1; k < 9; ++k)
     for (int j = 0; j < k; ++j) EXPECT_FALSE(lo(w[k].d3) == lo(w[j].d3) && lo(w[k].r3) == lo(w[j].r3)) << k;
   // Fewer witnesses: a prefix (2: one pair of opposite corners), the same in any rounding mode.
   std::fesetround(FE_DOWNWARD);
@@ -152,14 +156,26 @@ TEST(WitnessDesigns, CornersFirstInOppositePairsThenDrawnInsideTheMargin) {
   ASSERT_EQ(two.size(), 2u);
   for (int k = 0; k < 2; ++k)
     for (int p = 0; p < 7; ++p) EXPECT_EQ(bits(lo(two[k][p])), bits(lo(w[k][p])));
-  // One swept axis: its two ends, then drawn designs.
+  // One swept axis: near its two ends, then drawn.
   const JobConfig one = parse_config("w1.cfg", kSweep);
   const std::vector<Parameters> line = witness_designs(cell, one.sweep, 3);
-  EXPECT_NEAR(lo(line[0].d3), lo3, 1e-15);
-  EXPECT_NEAR(lo(line[1].d3), hi3, 1e-15);
-  EXPECT_GT(lo(line[2].d3), lo3);
-  EXPECT_LT(lo(line[2].d3), hi3);
+  EXPECT_LE(margins(line[0], 1), 2.0 + 1e-9);
+  EXPECT_GE(margins(line[1], 1), n - 2.0 - 1e-9);
   EXPECT_TRUE(witness_designs(cell, c.sweep, 0).empty());
+}
+
+// A square leaf of a symmetric grid has two corners on the onset d4 = d3, where the two
+// internal-motion lines are one double line (a singular design): no witness is drawn there.
+TEST(WitnessDesigns, NoneOnTheDiagonalOfASquareLeaf) {
+  const JobConfig c = parse_config("w.cfg", kSweep + "d4 = [0.2, 4] / 10\n");
+  for (const double a : {0.2, 0.84125, 1.2925, 3.31125}) {
+    Parameters leaf = c.manipulator;
+    leaf.d3 = leaf.d4 = Interval(a, a + 0.02375, true);
+    for (const Parameters& d : witness_designs(leaf, c.sweep, 8)) {
+      EXPECT_NE(lo(d.d3), lo(d.d4)) << "a witness of the leaf at " << a << " has d3 = d4";
+      EXPECT_GT(std::abs(lo(d.d3) - lo(d.d4)), 1e-6 * 0.02375);
+    }
+  }
 }
 
 TEST(VerificationDesigns, SettingsOfAVerificationCell) {
