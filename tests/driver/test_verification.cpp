@@ -78,11 +78,18 @@ JobConfig sweep_config(int verify, const std::string& extra = "") {
 
 std::uint64_t bits(double x) { return std::bit_cast<std::uint64_t>(x); }
 
-TEST(VerificationDesigns, InsideTheCellExactAndDeterministic) {
-  const JobConfig c = parse_config("v.cfg", kSweep + "r3 = [0, 0.5] / 2\n");
+// A sweep of d3 and r3, and one cell of it.
+JobConfig two_axis_config() { return parse_config("v.cfg", kSweep + "r3 = [0, 0.5] / 2\n"); }
+Parameters two_axis_cell(const JobConfig& c) {
   Parameters cell = c.manipulator;
   cell.d3 = Interval(1.1, 1.3, true);
   cell.r3 = Interval(0.0, 0.25, true);
+  return cell;
+}
+
+TEST(VerificationDesigns, InsideTheCellExactAndDeterministic) {
+  const JobConfig c = two_axis_config();
+  const Parameters cell = two_axis_cell(c);
   const std::vector<Parameters> a = verification_designs(cell, c.sweep, 50);
   ASSERT_EQ(a.size(), 50u);
   for (const Parameters& d : a) {
@@ -120,10 +127,8 @@ TEST(VerificationDesigns, InsideTheCellExactAndDeterministic) {
 }
 
 TEST(WitnessDesigns, NearTheCornersFirstInOppositePairsThenDrawnInsideTheMargin) {
-  const JobConfig c = parse_config("w.cfg", kSweep + "r3 = [0, 0.5] / 2\n");
-  Parameters cell = c.manipulator;
-  cell.d3 = Interval(1.1, 1.3, true);
-  cell.r3 = Interval(0.0, 0.25, true);
+  const JobConfig c = two_axis_config();
+  const Parameters cell = two_axis_cell(c);
   const std::vector<Parameters> w = witness_designs(cell, c.sweep, 9);
   ASSERT_EQ(w.size(), 9u);
   // Where a coordinate lies, in margins from the low face (0 … 1/kWitnessMargin).
