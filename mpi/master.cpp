@@ -114,9 +114,42 @@ bool Master::receive() {
   return got;
 }
 
+// A probed message may still be in flight: a large one is read from the sender's memory
+// (Open MPI's single copy). A worker that dies then leaves a blocking receive waiting for
+// ever ("Read -1, expected N, errno = 3"), deaf to mpirun's SIGTERM, until mpirun's
+// SIGKILL ends the master without its checkpoint. Boost.MPI's own irecv of a serialized
+// value is no help (it matches with MPI_Improbe, then blocks in MPI_Mrecv). So the packed
+// bytes Boost.MPI sends as one message (BOOST_MPI_USE_IMPROBE) are received with a
+// polled MPI_Irecv, and a stop request or a dead worker ends the job meanwhile
+// (check_health), checkpoint written; then they are unpacked as Boost.MPI's recv would.
+#if !defined(BOOST_MPI_USE_IMPROBE)
+#error "Master::take assumes Boost.MPI sends a serialized value as one MPI_PACKED message"
+#endif
+template <class T>
+void Master::take(int src, int tag, T& value) {
+  MPI_Status probed;
+  MPI_Probe(src, tag, world_, &probed);  // the message receive() saw: it is there
+  int bytes = 0;
+  MPI_Get_count(&probed, MPI_PACKED, &bytes);
+  mpi::packed_iarchive archive(world_);
+  archive.resize(static_cast<std::size_t>(bytes));
+  MPI_Request req;
+  MPI_Irecv(archive.address(), bytes, MPI_PACKED, src, tag, world_, &req);
+  int done = 0;
+  for (int polls = 0;; ++polls) {
+    MPI_Test(&req, &done, MPI_STATUS_IGNORE);
+    if (done) break;
+    now_ = steady_seconds();
+    check_health();
+    if (polls < 1000) std::this_thread::yield();
+    else std::this_thread::sleep_for(kNap);
+  }
+  archive >> value;
+}
+
 void Master::on_hello(int src) {
   protocol::Hello h;
-  world_.recv(src, protocol::kHello, h);
+  take(src, protocol::kHello, h);
   Worker& w = workers_[src];
   w.pid = h.pid;
   w.host = h.host;
@@ -128,7 +161,7 @@ void Master::on_hello(int src) {
 
 void Master::on_results(int src) {
   protocol::Results r;
-  world_.recv(src, protocol::kResults, r);
+  take(src, protocol::kResults, r);
   Worker& w = workers_[src];
   RankBalance& b = file_.balance().ranks[src];
   for (protocol::Outcome& o : r.outcomes) {
@@ -167,7 +200,7 @@ void Master::on_results(int src) {
 
 void Master::on_donation(int src) {
   protocol::Donation d;
-  world_.recv(src, protocol::kDonation, d);
+  take(src, protocol::kDonation, d);
   Worker& w = workers_[src];
   w.asked = false;
   --asks_outstanding_;
@@ -187,7 +220,7 @@ void Master::on_donation(int src) {
 
 void Master::on_progress(int src) {
   protocol::Progress p;
-  world_.recv(src, protocol::kProgress, p);
+  take(src, protocol::kProgress, p);
   workers_[src].live_boxes = p.boxes;
 }
 

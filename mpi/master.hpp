@@ -73,6 +73,9 @@ class Master {
 
   // One round of the loop, phase by phase.
   bool receive();  // drains the mailbox; false when it was empty
+  /// Receives the probed message of `src` without blocking in MPI: see master.cpp.
+  template <class T>
+  void take(int src, int tag, T& value);
   void on_hello(int w);
   void on_results(int w);
   void on_donation(int w);
