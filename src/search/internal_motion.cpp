@@ -91,11 +91,17 @@ InternalMotion find_internal_motion(const KinematicMap& map, const Interval& the
     else
       im.lines.push_back(f);
   }
-  im.set_aside = (capped || !map.det_factors()) && !im.lines.empty();
+  for (const Interval& line : im.lines)
+    im.proved.push_back(!capped && map.det_factors() && crosses_for_every_robot(p, line) ? 1 : 0);
+  // Running through a line needs p_x to cross zero there (line_roots.hpp proves roots on
+  // it by Newton on p_x): where some robot may have no zero, or a double one (the onset
+  // d4 = d3 at r3 = 0, where the two lines are one), the searches would cut the pairs of
+  // that line down to the floor. Such lines are set aside like accidental ones.
+  const bool all_proved = std::find(im.proved.begin(), im.proved.end(), 0) == im.proved.end();
+  im.set_aside = (capped || !map.det_factors() || !all_proved) && !im.lines.empty();
   for (const Interval& line : im.lines) {
     const double half = im.set_aside ? 0.5 * std::max(band_width - width(line), 0.0) : 0.0;
     im.bands.push_back(line + symmetric(half));
-    im.proved.push_back(!capped && map.det_factors() && crosses_for_every_robot(p, line) ? 1 : 0);
   }
   return im;
 }

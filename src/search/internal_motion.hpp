@@ -4,9 +4,11 @@
 //
 // When p_y ≡ 0 (r3 = β3 = 0) det Df = p_x·σ factors and the searches use σ: they run
 // through the lines, and a root found on a line is proved to lie on it (line_roots.hpp)
-// or reported. Nothing is set aside: each band is its line's enclosure. Otherwise a line
-// is an accident of the parameters (isolated designs); its band is set aside unsearched
-// and reported as undecided (Undecided::InternalMotion), so no count is claimed.
+// or reported. Nothing is set aside: each band is its line's enclosure — provided p_x
+// crosses zero at every line for every robot (`proved`). Otherwise (a line is an
+// accident of the parameters, or a double line, or missing for some robots) the bands
+// are set aside unsearched and reported as undecided (Undecided::InternalMotion), so no
+// count is claimed.
 #pragma once
 
 #include <cstdint>
@@ -19,7 +21,8 @@ namespace thom {
 struct InternalMotion {
   std::vector<Interval> lines;  // θ3-enclosures of the lines (for every parameter)
   std::vector<Interval> bands;  // θ3-intervals of the bands around them
-  bool set_aside = false;       // the bands are left out of the searches (and reported)
+  bool set_aside = false;       // the bands are left out of the searches (and reported):
+                                // det Df does not factor, or some line is not proved
   /// Per line: 1 when it is proved that every robot of the parameter box has a line in
   /// it (det Df factors and p_x changes sign strictly across the enclosure for every
   /// parameter: a zero by the intermediate value theorem, and p_y ≡ 0), else 0.

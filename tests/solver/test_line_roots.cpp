@@ -7,7 +7,9 @@
 #include <vector>
 
 #include "census.hpp"
+#include "soundness_checks.hpp"
 #include "point_reading.hpp"
+#include "search/internal_motion.hpp"
 #include "search/line_roots.hpp"
 #include "systems/ball_system.hpp"
 #include "systems/pair_system.hpp"
@@ -134,6 +136,36 @@ TEST_F(LineRoots, TwoPointsOfOneLineWhereGVanishesAreProvedAPairOfTheLine) {
   EXPECT_TRUE(thom::ball_root_on_line(sys, v));
   // A pair whose points are not on one line: refused.
   EXPECT_FALSE(thom::pair_on_line(sys, around(a, line + 0.2, 1e-3), around(b, line, 1e-3)).has_value());
+}
+
+// At the onset d4 = d3 (r3 = 0) the two lines θ3 = ±arccos(−d3/d4) meet in one double
+// line θ3 = π: p_x and ∂p_x/∂θ3 vanish there, and no root on it can be proved to lie on
+// it. Searched through, the pairs of that line were cut down to the floor (minutes, no
+// end in sight); the line must be set aside instead, its band reported, no count claimed,
+// and what is certified outside it must still be true.
+TEST(LineOnset, TheDoubleLineAtTheOnsetIsSetAsideAndTheSearchEnds) {
+  reference::Design d;
+  d.d2 = "1", d.r2 = "0.5", d.r3 = "0", d.d3 = "1.3", d.d4 = "1.3";
+  const thom::Parameters p = parameters_of(d);
+  const thom::SearchSettings s = torus_settings(1e-3, true);
+  const thom::InternalMotion im = thom::find_internal_motion(thom::KinematicMap(p), s.theta3, s.band());
+  ASSERT_FALSE(im.lines.empty());
+  EXPECT_TRUE(im.set_aside);
+  for (const std::int8_t proved : im.proved) EXPECT_EQ(proved, 0);  // p_x does not cross zero
+  const Real pi = acos(Real(-1));
+  bool pi_in_a_band = false;
+  for (const thom::Interval& band : im.bands) pi_in_a_band = pi_in_a_band || contains(band, pi) || contains(band, -pi);
+  EXPECT_TRUE(pi_in_a_band);
+
+  const thom::CaseReport r = run_case(p, s);
+  EXPECT_FALSE(r.cusps_proved());
+  EXPECT_FALSE(r.nodes_proved());
+  for (const auto& u : r.cusp_undecided) EXPECT_EQ(u.why, thom::Undecided::InternalMotion);
+  // Before, the node search alone took millions of boxes without ending.
+  EXPECT_LT(r.cusp_stats.boxes + r.node_stats.boxes, 1'000'000u);
+  const reference::Census census = reference::take_census(d, torus_census());
+  check_cusps(r, d, cusp_points(census), "onset d3 = d4 = 1.3");
+  check_nodes(r, d, node_pairs(census), "onset d3 = d4 = 1.3");
 }
 
 }  // namespace
