@@ -34,7 +34,7 @@ void print_case(std::ostream& out, const RunRecord& run, const CellState& c) {
     if (im.set_aside) {
       const bool unproved = std::find(im.proved.begin(), im.proved.end(), 0) != im.proved.end();
       out << ", bands set aside unsearched (counts not proved: "
-          << (unproved ? "p_x not proved to cross zero at every line for every robot, e.g. the double line "
+          << (unproved ? "p_x not proved to cross zero at every line, e.g. the double line "
                          "at the onset d4 = d3 of r3 = 0"
                        : "det Df does not factor")
           << "):";

@@ -16,8 +16,11 @@
 namespace thom {
 
 namespace {
-InternalMotion internal_motion_of(const KinematicMap& map, const SearchSettings& s) {
-  return find_internal_motion(map, s.theta3, s.band());
+// A point manipulator's line that p_x does not cross is a double line: set aside. A box
+// with wide parameters may straddle the onset; the continuation runs through its lines
+// and reports what it cannot prove.
+InternalMotion internal_motion_of(const KinematicMap& map, const Parameters& params, const SearchSettings& s) {
+  return find_internal_motion(map, s.theta3, s.band(), !interval_parameters(params).has_value());
 }
 
 template <int N>
@@ -43,7 +46,7 @@ void split_grid(const Box<N>& b, const std::array<int, N>& parts, std::vector<Fl
 CaseAnalysis::CaseAnalysis(const Parameters& params, const SearchSettings& settings)
     : settings_(settings),
       box_(std::make_unique<CaseSystems>(params, settings.search_nodes ? settings.cover_depth : 0)),
-      im_(internal_motion_of(box_->map, settings)),
+      im_(internal_motion_of(box_->map, params, settings)),
       domain_(settings.theta2, settings.theta3, im_.set_aside ? im_.bands : std::vector<Interval>{}) {
   // Over a parameter box the roots of each system fill regions, not points: below the
   // precision deeper boxes decide nothing more, so there is no attack (deep_attack.hpp).

@@ -40,7 +40,7 @@ bool crosses_for_every_robot(const AxisOffset& p, const Interval& line) {
 }  // namespace
 
 InternalMotion find_internal_motion(const KinematicMap& map, const Interval& theta3,
-                                    double band_width) {
+                                    double band_width, bool set_aside_unproved) {
   UpwardRounding up;
   const AxisOffset p{TrigBundle({map.axis2_offset(0), map.axis2_offset(1),
                                  map.axis2_offset(0).derivative(1)})};
@@ -98,7 +98,7 @@ InternalMotion find_internal_motion(const KinematicMap& map, const Interval& the
   // d4 = d3 at r3 = 0, where the two lines are one), the searches would cut the pairs of
   // that line down to the floor. Such lines are set aside like accidental ones.
   const bool all_proved = std::find(im.proved.begin(), im.proved.end(), 0) == im.proved.end();
-  im.set_aside = (capped || !map.det_factors() || !all_proved) && !im.lines.empty();
+  im.set_aside = (capped || !map.det_factors() || (set_aside_unproved && !all_proved)) && !im.lines.empty();
   for (const Interval& line : im.lines) {
     const double half = im.set_aside ? 0.5 * std::max(band_width - width(line), 0.0) : 0.0;
     im.bands.push_back(line + symmetric(half));

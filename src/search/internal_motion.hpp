@@ -5,7 +5,7 @@
 // When p_y ≡ 0 (r3 = β3 = 0) det Df = p_x·σ factors and the searches use σ: they run
 // through the lines, and a root found on a line is proved to lie on it (line_roots.hpp)
 // or reported. Nothing is set aside: each band is its line's enclosure — provided p_x
-// crosses zero at every line for every robot (`proved`). Otherwise (a line is an
+// crosses zero at every line for every robot (`proved`) or the parameters are wide. Otherwise (a line is an
 // accident of the parameters, or a double line, or missing for some robots) the bands
 // are set aside unsearched and reported as undecided (Undecided::InternalMotion), so no
 // count is claimed.
@@ -39,8 +39,13 @@ struct InternalMotion {
 };
 
 /// Lines with θ3 in `theta3`. When det Df factors, each band is its line; otherwise it
-/// is the line widened to at least `band_width`, and set aside.
+/// is the line widened to at least `band_width`, and set aside. With
+/// `set_aside_unproved` a factoring manipulator with a line not proved (`proved`) has
+/// its bands set aside too: for a point manipulator that is a double line (the onset),
+/// which no search can run through. Over a box with wide parameters the continuation
+/// runs through such lines instead and reports where a root may turn singular
+/// (src/DESIGN.md §Internal motion).
 InternalMotion find_internal_motion(const KinematicMap& map, const Interval& theta3,
-                                    double band_width);
+                                    double band_width, bool set_aside_unproved = true);
 
 }  // namespace thom

@@ -9,6 +9,7 @@
 #include "census.hpp"
 #include "soundness_checks.hpp"
 #include "point_reading.hpp"
+#include "search/case_analysis.hpp"
 #include "search/internal_motion.hpp"
 #include "search/line_roots.hpp"
 #include "systems/ball_system.hpp"
@@ -166,6 +167,14 @@ TEST(LineOnset, TheDoubleLineAtTheOnsetIsSetAsideAndTheSearchEnds) {
   const reference::Census census = reference::take_census(d, torus_census());
   check_cusps(r, d, cusp_points(census), "onset d3 = d4 = 1.3");
   check_nodes(r, d, node_pairs(census), "onset d3 = d4 = 1.3");
+
+  // A box across the onset (some robots have the two lines, some none) is not a double
+  // line: the continuation runs through its lines, as for a sweep cell.
+  thom::Parameters box = p;
+  box.d3 = box.d4 = decimal_hull("1.29", "1.31");
+  const thom::CaseAnalysis across(box, s);
+  EXPECT_FALSE(across.internal_motion().set_aside);
+  EXPECT_TRUE(across.internal_motion().may_straddle());
 }
 
 }  // namespace
