@@ -96,7 +96,8 @@ InternalMotion find_internal_motion(const KinematicMap& map, const Interval& the
   // Running through a line needs p_x to cross zero there (line_roots.hpp proves roots on
   // it by Newton on p_x): where some robot may have no zero, or a double one (the onset
   // d4 = d3 at r3 = 0, where the two lines are one), the searches would cut the pairs of
-  // that line down to the floor. Such lines are set aside like accidental ones.
+  // that line down to the floor. A point manipulator's (set_aside_unproved) are set aside
+  // like accidental ones; over a box the continuation runs through them (case_analysis.cpp).
   const bool all_proved = std::find(im.proved.begin(), im.proved.end(), 0) == im.proved.end();
   im.set_aside = (capped || !map.det_factors() || (set_aside_unproved && !all_proved)) && !im.lines.empty();
   for (const Interval& line : im.lines) {
