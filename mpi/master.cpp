@@ -104,10 +104,10 @@ bool Master::receive() {
     const int src = st->source();
     workers_[src].last_heard = now_ = steady_seconds();
     switch (st->tag()) {
-      case protocol::kHello: on_hello(src); break;
-      case protocol::kResults: on_results(src); break;
-      case protocol::kDonation: on_donation(src); break;
-      case protocol::kProgress: on_progress(src); break;
+      case protocol::kHello: on_hello(*st); break;
+      case protocol::kResults: on_results(*st); break;
+      case protocol::kDonation: on_donation(*st); break;
+      case protocol::kProgress: on_progress(*st); break;
       default: world_.recv(src, st->tag());
     }
   }
@@ -126,15 +126,13 @@ bool Master::receive() {
 #error "Master::take assumes Boost.MPI sends a serialized value as one MPI_PACKED message"
 #endif
 template <class T>
-void Master::take(int src, int tag, T& value) {
-  MPI_Status probed;
-  MPI_Probe(src, tag, world_, &probed);  // the message receive() saw: it is there
+void Master::take(const mpi::status& probed, T& value) {
   int bytes = 0;
-  MPI_Get_count(&probed, MPI_PACKED, &bytes);
+  MPI_Get_count(&static_cast<const MPI_Status&>(probed), MPI_PACKED, &bytes);
   mpi::packed_iarchive archive(world_);
   archive.resize(static_cast<std::size_t>(bytes));
-  MPI_Request req;
-  MPI_Irecv(archive.address(), bytes, MPI_PACKED, src, tag, world_, &req);
+  MPI_Request req;  // matches the probed message: the first of its source and tag
+  MPI_Irecv(archive.address(), bytes, MPI_PACKED, probed.source(), probed.tag(), world_, &req);
   int done = 0;
   for (int polls = 0;; ++polls) {
     MPI_Test(&req, &done, MPI_STATUS_IGNORE);
@@ -147,9 +145,10 @@ void Master::take(int src, int tag, T& value) {
   archive >> value;
 }
 
-void Master::on_hello(int src) {
+void Master::on_hello(const mpi::status& probed) {
+  const int src = probed.source();
   protocol::Hello h;
-  take(src, protocol::kHello, h);
+  take(probed, h);
   Worker& w = workers_[src];
   w.pid = h.pid;
   w.host = h.host;
@@ -159,9 +158,10 @@ void Master::on_hello(int src) {
   idle_.insert(src);
 }
 
-void Master::on_results(int src) {
+void Master::on_results(const mpi::status& probed) {
+  const int src = probed.source();
   protocol::Results r;
-  take(src, protocol::kResults, r);
+  take(probed, r);
   Worker& w = workers_[src];
   RankBalance& b = file_.balance().ranks[src];
   for (protocol::Outcome& o : r.outcomes) {
@@ -198,9 +198,10 @@ void Master::on_results(int src) {
   }
 }
 
-void Master::on_donation(int src) {
+void Master::on_donation(const mpi::status& probed) {
+  const int src = probed.source();
   protocol::Donation d;
-  take(src, protocol::kDonation, d);
+  take(probed, d);
   Worker& w = workers_[src];
   w.asked = false;
   --asks_outstanding_;
@@ -218,9 +219,10 @@ void Master::on_donation(int src) {
   }
 }
 
-void Master::on_progress(int src) {
+void Master::on_progress(const mpi::status& probed) {
+  const int src = probed.source();
   protocol::Progress p;
-  take(src, protocol::kProgress, p);
+  take(probed, p);
   workers_[src].live_boxes = p.boxes;
 }
 

@@ -73,13 +73,13 @@ class Master {
 
   // One round of the loop, phase by phase.
   bool receive();  // drains the mailbox; false when it was empty
-  /// Receives the probed message of `src` without blocking in MPI: see master.cpp.
+  /// Receives the message `probed` saw without blocking in MPI: see master.cpp.
   template <class T>
-  void take(int src, int tag, T& value);
-  void on_hello(int w);
-  void on_results(int w);
-  void on_donation(int w);
-  void on_progress(int w);
+  void take(const boost::mpi::status& probed, T& value);
+  void on_hello(const boost::mpi::status& probed);
+  void on_results(const boost::mpi::status& probed);
+  void on_donation(const boost::mpi::status& probed);
+  void on_progress(const boost::mpi::status& probed);
   void hand_out();
   std::size_t batch_size();
   void send_batch(int w, std::size_t units);

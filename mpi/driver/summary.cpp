@@ -1,6 +1,5 @@
 #include "mpi/driver/summary.hpp"
 
-#include <algorithm>
 #include <cstdio>
 #include <map>
 #include <string>
@@ -32,12 +31,8 @@ void print_case(std::ostream& out, const RunRecord& run, const CellState& c) {
   } else {
     out << "internal motion: " << im.lines.size() << " line(s)";
     if (im.set_aside) {
-      const bool unproved = std::find(im.proved.begin(), im.proved.end(), 0) != im.proved.end();
-      out << ", bands set aside unsearched (counts not proved: "
-          << (unproved ? "p_x not proved to cross zero at every line, e.g. the double line "
-                         "at the onset d4 = d3 of r3 = 0"
-                       : "det Df does not factor")
-          << "):";
+      out << ", bands set aside unsearched (counts not proved: det Df does not factor, or p_x is not "
+             "proved to cross zero at a line, as at the double line of the onset d4 = d3, r3 = 0):";
       for (const Interval& b : im.bands) out << fmt(" theta3 in [%.9f, %.9f]", lo(b), hi(b));
     } else {
       out << " (searched through; roots on them are no cusps or nodes):";
