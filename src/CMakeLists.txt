@@ -19,6 +19,7 @@ add_library(thom_core STATIC
   search/cusp_search.cpp
   search/cusp_continuation.cpp
   search/sub_cell.cpp
+  search/swept.cpp
   search/internal_motion.cpp
   search/joint_domain.cpp
   search/line_roots.cpp

@@ -50,7 +50,7 @@ CaseAnalysis::CaseAnalysis(const Parameters& params, const SearchSettings& setti
       domain_(settings.theta2, settings.theta3, im_.set_aside ? im_.bands : std::vector<Interval>{}) {
   // Over a parameter box the roots of each system fill regions, not points: below the
   // precision deeper boxes decide nothing more, so there is no attack (deep_attack.hpp).
-  const std::optional<std::array<int, 2>> wide = interval_parameters(params);
+  const std::optional<Swept> wide = interval_parameters(params);
   if (wide) settings_.floor = std::numeric_limits<double>::infinity();
   if (settings.collision)
     collision_ = std::make_unique<CollisionAnalysis>(box_->map, settings.collision, settings.theta2, settings.theta3);
@@ -100,7 +100,7 @@ std::vector<WorkItem> CaseAnalysis::initial_items(std::int32_t cell, std::uint64
     if (by_continuation()) {
       boxes.clear();
       const int c = settings_.cusp_split;
-      split_grid<4>(CuspContinuationProblem::whole(j, parameters(), *swept_), {c, c, 1, 1}, boxes);
+      split_grid<2 + kSwept>(CuspContinuationProblem::whole(j, parameters(), *swept_), {c, c, 1, 1, 1}, boxes);
       add_all(SearchKind::CuspContinuation, boxes);
     }
   }
@@ -113,12 +113,12 @@ std::vector<WorkItem> CaseAnalysis::initial_items(std::int32_t cell, std::uint64
     add_all(SearchKind::Pair, ordered(boxes));
     if (by_continuation()) {
       boxes.clear();
-      split_grid<6>(with_parameters(BallDomain::box_covering(kBallCoverage), parameters(), *swept_),
-                    {ball_parts[0], ball_parts[1], ball_parts[2], ball_parts[3], 1, 1}, boxes);
+      split_grid<4 + kSwept>(BallContinuationProblem::whole(BallDomain::box_covering(kBallCoverage), parameters(), *swept_),
+                             {ball_parts[0], ball_parts[1], ball_parts[2], ball_parts[3], 1, 1, 1}, boxes);
       add_all(SearchKind::BallContinuation, boxes);
       boxes.clear();
-      split_grid<6>(with_parameters(Box<4>(j(0), j(1), j(0), j(1)), parameters(), *swept_), {n, n, n, n, 1, 1},
-                    boxes);
+      split_grid<4 + kSwept>(with_parameters<4>(Box<4>(j(0), j(1), j(0), j(1)), parameters(), *swept_),
+                             {n, n, n, n, 1, 1, 1}, boxes);
       add_all(SearchKind::PairContinuation, ordered(boxes));
     }
   }

@@ -40,7 +40,7 @@ class CaseAnalysis {
   const CollisionAnalysis* collision() const { return collision_.get(); }
 
   /// Counts of this parameter box by continuation (cusp_continuation.hpp for cusps,
-  /// node_continuation.hpp for nodes): when the box has wide parameters (at most two of
+  /// node_continuation.hpp for nodes): when the box has wide parameters (at most three of
   /// them coordinates of the continuation boxes: interval_parameters), no band set
   /// aside for internal motion, J is the whole torus and cusps are asked for.
   /// The point searches then run on the centre manipulator, and the continuation items
@@ -54,7 +54,7 @@ class CaseAnalysis {
   const SearchSettings& search_settings() const { return centre_ ? centre_settings_ : settings_; }
   static constexpr double kCentrePrecision = 1e-4;
   /// The wide parameters swept as coordinates (by continuation only).
-  const std::array<int, 2>& swept() const { return *swept_; }
+  const Swept& swept() const { return *swept_; }
   /// The systems the continuation searches read on parameter sub-boxes (sub_cell.hpp): a
   /// cache the items of the cell share, so it changes as they run (by continuation only).
   SubCellSystems& sub_cells() const { return *sub_cells_; }
@@ -70,7 +70,7 @@ class CaseAnalysis {
   std::unique_ptr<CaseSystems> box_;
   InternalMotion im_;
   JointDomain domain_;
-  std::optional<std::array<int, 2>> swept_;  // set: by continuation
+  std::optional<Swept> swept_;  // set: by continuation
   std::unique_ptr<CaseSystems> centre_;
   SearchSettings centre_settings_;
   std::unique_ptr<SubCellSystems> sub_cells_;

@@ -1,7 +1,6 @@
 // What the continuation searches (cusp_continuation.hpp, node_continuation.hpp) share.
-// Their boxes are (x, q): x the N variables of a square system, q the one or two wide
-// parameters of the cell swept as coordinates (q2 = [0, 0] with one; any other wide
-// parameter stays an interval coefficient). A box that no test settles is
+// Their boxes are (x, q): x the N variables of a square system, q the wide parameters of
+// the cell swept as coordinates (swept.hpp). A box that no test settles is
 // contracted by interval Newton over its parameter sub-box (no root for any of its
 // parameters outside N(x)), or bisected — parameters weighted against the variables —
 // and reported at the precision: there, for some parameter, a root may be singular and
@@ -14,6 +13,7 @@
 #include "newton/interval_newton.hpp"
 #include "search/records.hpp"
 #include "search/stats.hpp"
+#include "search/swept.hpp"
 
 namespace thom {
 
@@ -31,27 +31,11 @@ constexpr double kParameterWeight = 0.8;
 template <int N>
 bool regular(const IMatrix<N>& a);
 
-/// The parameters of the cell with the swept ones (`swept`, q2 = −1 for one) taken from
-/// the last two coordinates of a continuation box.
-template <int M>
-Parameters parameters_at(const Parameters& cell, const std::array<int, 2>& swept, const Box<M>& b) {
-  Parameters p = cell;
-  p[swept[0]] = b(M - 2);
-  if (swept[1] >= 0) p[swept[1]] = b(M - 1);
-  return p;
-}
-
-/// The variables of a continuation box.
-template <int N>
-Box<N> variables_of(const Box<N + 2>& b) {
-  return b.template head<N>();
-}
-
 /// The tail of every continuation search's step, on a box that none of its tests
 /// settled: `sys` is the system on the box's parameter sub-box, `jac` its Jacobian.
 template <int N>
-void contract_or_bisect(const SquareSystem<N>& sys, const Box<N + 2>& b, const IMatrix<N>& jac, double precision,
-                        std::vector<Box<N + 2>>& children, std::vector<UndecidedBox<N>>& undecided, SearchStats& stats) {
+void contract_or_bisect(const SquareSystem<N>& sys, const Box<N + kSwept>& b, const IMatrix<N>& jac, double precision,
+                        std::vector<Box<N + kSwept>>& children, std::vector<UndecidedBox<N>>& undecided, SearchStats& stats) {
   const Box<N> x = variables_of<N>(b);
   ++stats.newton_calls;
   const NewtonResult<N> nr = newton_step<N>(sys, x, jac, NewtonOperator::HansenSengupta);
@@ -59,7 +43,7 @@ void contract_or_bisect(const SquareSystem<N>& sys, const Box<N + 2>& b, const I
     ++stats.excluded;
     return;
   }
-  Box<N + 2> y = b;
+  Box<N + kSwept> y = b;
   y.template head<N>() = nr.box;
   if (max_width<N>(nr.box) < 0.5 * max_width<N>(x)) {
     children.push_back(y);
@@ -67,7 +51,7 @@ void contract_or_bisect(const SquareSystem<N>& sys, const Box<N + 2>& b, const I
   }
   int cut = 0;
   double widest = 0.0;
-  for (int i = 0; i < N + 2; ++i) {
+  for (int i = 0; i < N + kSwept; ++i) {
     const double w = width(y(i)) * (i < N ? 1.0 : kParameterWeight);
     if (w > widest) cut = i, widest = w;
   }
@@ -77,7 +61,7 @@ void contract_or_bisect(const SquareSystem<N>& sys, const Box<N + 2>& b, const I
     return;
   }
   ++stats.bisections;
-  const auto halves = bisect<N + 2>(y, cut);
+  const auto halves = bisect<N + kSwept>(y, cut);
   children.push_back(halves.first);
   children.push_back(halves.second);
 }

@@ -41,30 +41,16 @@ bool covers_circle(const Interval& theta) {
   return lo(Interval(hi(theta)) - Interval(lo(theta))) >= hi(two_pi_interval());
 }
 
-std::optional<std::array<int, 2>> interval_parameters(const Parameters& p) {
-  auto relative = [&](int i) { return width(p[i]) / std::max(1.0, mag(p[i])); };
-  std::array<int, 2> q{-1, -1};
-  for (int i = 0; i < static_cast<int>(Parameters::kNames.size()); ++i) {
-    if (!wide_parameter(p[i])) continue;
-    if (q[0] < 0 || relative(i) > relative(q[0])) q[1] = q[0], q[0] = i;
-    else if (q[1] < 0 || relative(i) > relative(q[1])) q[1] = i;
-  }
-  if (q[0] < 0) return std::nullopt;
-  if (q[1] >= 0 && q[1] < q[0]) std::swap(q[0], q[1]);  // in index order, as before
-  return q;
-}
-
-bool wide_parameter(const Interval& x) { return width(x) > kThinParameter * std::max(1.0, mag(x)); }
-
 CuspContinuationProblem::CuspContinuationProblem(SubCellSystems& cell_systems, const Parameters& cell,
-                                                 std::array<int, 2> swept, double precision, bool smooth_singular_set)
+                                                 const Swept& swept, double precision, bool smooth_singular_set)
     : sys_(cell_systems), cell_(cell), swept_(swept), precision_(precision), smooth_(smooth_singular_set) {}
 
-Box<4> CuspContinuationProblem::whole(const Box<2>& joint, const Parameters& cell, std::array<int, 2> swept) {
-  return Box<4>(joint(0), joint(1), cell[swept[0]], swept[1] >= 0 ? cell[swept[1]] : Interval(0.0));
+CuspContinuationProblem::BoxType CuspContinuationProblem::whole(const Box<2>& joint, const Parameters& cell,
+                                                                const Swept& swept) {
+  return with_parameters<2>(joint, cell, swept);
 }
 
-void CuspContinuationProblem::process(const Box<4>& b, std::vector<Box<4>>& children, SearchStats& stats) {
+void CuspContinuationProblem::process(const BoxType& b, std::vector<BoxType>& children, SearchStats& stats) {
   const Parameters p = parameters_at(cell_, swept_, b);
   const CuspSystem::OnSubBox sys(sys_.at(p).cusp, p);
   const Box<2> x = variables_of<2>(b);

@@ -14,9 +14,9 @@
 // the path of a critical point of σ, w = 0 all along). By the implicit function theorem
 // C is, near each point, the graph of a continuous θ(p); C compact, P connected: C → P
 // is a covering, so every p of P has the same number of cusps. The count at the centre
-// of P, proved by a point search, holds for the whole box. Boxes are (θ2, θ3, q1, q2), q
-// the (at most two) parameters that are intervals; where neither holds at the precision
-// the box is reported: there the count may change.
+// of P, proved by a point search, holds for the whole box. Boxes are (θ2, θ3, q1, q2,
+// q3), q the (at most three) wide parameters (swept.hpp); where neither holds at the
+// precision the box is reported: there the count may change.
 #pragma once
 
 #include <array>
@@ -27,6 +27,7 @@
 #include "search/records.hpp"
 #include "search/stats.hpp"
 #include "search/sub_cell.hpp"
+#include "search/swept.hpp"
 #include "systems/cusp_system.hpp"
 
 namespace thom {
@@ -34,34 +35,20 @@ namespace thom {
 /// θ covers the whole circle (the continuation argument needs J without border).
 bool covers_circle(const Interval& theta);
 
-/// A parameter interval at most this wide (relative) is a decimal's enclosure or a
-/// tolerance far below any search precision: it stays an interval coefficient, as for
-/// a point manipulator, and is not a coordinate of the boxes (the proofs hold for
-/// every value of it all the same).
-constexpr double kThinParameter = 1e-9;
-bool wide_parameter(const Interval& x);
-
-/// The parameters of a box wider than kThinParameter that become coordinates of the
-/// continuation boxes: one or two of them (q2 = −1 when one), the two widest (relative;
-/// ties by index) when there are more — the others stay interval coefficients, which
-/// the continuation argument allows (every box is settled for all of its parameters).
-/// Nothing for a (nearly) point box.
-std::optional<std::array<int, 2>> interval_parameters(const Parameters& p);
-
 class CuspContinuationProblem {
  public:
-  using BoxType = Box<4>;  // (θ2, θ3, q1, q2); q2 = [0, 0] when there is one parameter
+  using BoxType = Box<2 + kSwept>;  // (θ2, θ3, q1, q2, q3); an unused q is [0, 0]
 
   /// `cell_systems` reads the cusp system on sub-boxes of the parameter box `cell`. With
   /// `smooth_singular_set` (node counts by continuation, node_continuation.hpp) it also
   /// proves {σ = 0} smooth (no root of F with w = 0 on it) and never tangent to a line.
-  CuspContinuationProblem(SubCellSystems& cell_systems, const Parameters& cell, std::array<int, 2> swept,
+  CuspContinuationProblem(SubCellSystems& cell_systems, const Parameters& cell, const Swept& swept,
                           double precision, bool smooth_singular_set = false);
 
   /// The box J × P the search starts from.
-  static Box<4> whole(const Box<2>& joint, const Parameters& cell, std::array<int, 2> swept);
+  static BoxType whole(const Box<2>& joint, const Parameters& cell, const Swept& swept);
 
-  void process(const Box<4>& b, std::vector<Box<4>>& children, SearchStats& stats);
+  void process(const BoxType& b, std::vector<BoxType>& children, SearchStats& stats);
 
   /// Joint boxes (θ2, θ3) where a singular root may be, for some parameter of the box.
   std::vector<UndecidedBox<2>> undecided;
@@ -69,7 +56,7 @@ class CuspContinuationProblem {
  private:
   SubCellSystems& sys_;
   const Parameters cell_;
-  const std::array<int, 2> swept_;
+  const Swept swept_;
   const double precision_;
   const bool smooth_;
 };

@@ -9,23 +9,16 @@
 
 namespace thom {
 
-Box<6> with_parameters(const Box<4>& x, const Parameters& cell, std::array<int, 2> swept) {
-  Box<6> b;
-  b.head<4>() = x;
-  b(4) = cell[swept[0]];
-  b(5) = swept[1] >= 0 ? cell[swept[1]] : Interval(0.0);
-  return b;
-}
-
 BallContinuationProblem::BallContinuationProblem(SubCellSystems& cell, const Parameters& params,
-                                                 std::array<int, 2> swept, double precision)
+                                                 const Swept& swept, double precision)
     : cell_(cell), params_(params), swept_(swept), precision_(precision) {}
 
-Box<6> BallContinuationProblem::whole(const Box<4>& ball_domain, const Parameters& cell, std::array<int, 2> swept) {
-  return with_parameters(ball_domain, cell, swept);
+BallContinuationProblem::BoxType BallContinuationProblem::whole(const Box<4>& ball_domain, const Parameters& cell,
+                                                                const Swept& swept) {
+  return with_parameters<4>(ball_domain, cell, swept);
 }
 
-void BallContinuationProblem::process(const Box<6>& b, std::vector<Box<6>>& children, SearchStats& stats) {
+void BallContinuationProblem::process(const BoxType& b, std::vector<BoxType>& children, SearchStats& stats) {
   const Parameters p = parameters_at(params_, swept_, b);
   const CellSystems cell = cell_.at(p);
   const Deviations dev = cell.readings.deviations(p);
@@ -53,10 +46,10 @@ void BallContinuationProblem::process(const Box<6>& b, std::vector<Box<6>>& chil
 }
 
 PairContinuationProblem::PairContinuationProblem(SubCellSystems& cell, const Parameters& params,
-                                                 std::array<int, 2> swept, double precision)
+                                                 const Swept& swept, double precision)
     : cell_(cell), params_(params), swept_(swept), precision_(precision) {}
 
-void PairContinuationProblem::process(const Box<6>& b, std::vector<Box<6>>& children, SearchStats& stats) {
+void PairContinuationProblem::process(const BoxType& b, std::vector<BoxType>& children, SearchStats& stats) {
   const Parameters p = parameters_at(params_, swept_, b);
   const CellSystems cell = cell_.at(p);
   const Deviations dev = cell.readings.deviations(p);

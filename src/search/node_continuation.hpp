@@ -23,7 +23,7 @@
 // continuous node(p). N → P is a covering: every p of P has as many nodes as the centre,
 // whose nodes a point search proves. Regularity at one lift (m + 2πk, φ + π) of a pair is
 // regularity at all, so the domains' seams and the near/far overlap change nothing.
-// Boxes are (ball or pair coordinates, q1, q2), as in the cusp search.
+// Boxes are (ball or pair coordinates, q1, q2, q3), as in the cusp search.
 #pragma once
 
 #include <array>
@@ -34,6 +34,7 @@
 #include "search/records.hpp"
 #include "search/singular_cover.hpp"
 #include "search/sub_cell.hpp"
+#include "search/swept.hpp"
 #include "search/stats.hpp"
 #include "systems/ball_system.hpp"
 #include "systems/cusp_system.hpp"
@@ -46,40 +47,38 @@ namespace thom {
 /// either side of a fold of the image are far better conditioned in ball coordinates.
 constexpr double kBallCoverage = 1.0;
 
-/// (ii) and (iv) on (m2, m3, r, φ, q1, q2), over BallDomain::box_covering(kBallCoverage).
+/// (ii) and (iv) on (m2, m3, r, φ, q1, q2, q3), over BallDomain::box_covering(kBallCoverage).
 class BallContinuationProblem {
  public:
-  using BoxType = Box<6>;
-  BallContinuationProblem(SubCellSystems& cell, const Parameters& params, std::array<int, 2> swept,
+  using BoxType = Box<4 + kSwept>;
+  BallContinuationProblem(SubCellSystems& cell, const Parameters& params, const Swept& swept,
                           double precision);
-  static Box<6> whole(const Box<4>& ball_domain, const Parameters& cell, std::array<int, 2> swept);
-  void process(const Box<6>& b, std::vector<Box<6>>& children, SearchStats& stats);
+  static BoxType whole(const Box<4>& ball_domain, const Parameters& cell, const Swept& swept);
+  void process(const BoxType& b, std::vector<BoxType>& children, SearchStats& stats);
   std::vector<UndecidedBox<4>> undecided;  // ball boxes
 
  private:
   SubCellSystems& cell_;
   const Parameters params_;
-  const std::array<int, 2> swept_;
+  const Swept swept_;
   const double precision_;
 };
 
-/// (iii) and (iv) on (θ2, θ3 of a, θ2, θ3 of b, q1, q2).
+/// (iii) and (iv) on (θ2, θ3 of a, θ2, θ3 of b, q1, q2, q3).
 class PairContinuationProblem {
  public:
-  using BoxType = Box<6>;
-  PairContinuationProblem(SubCellSystems& cell, const Parameters& params, std::array<int, 2> swept,
+  using BoxType = Box<4 + kSwept>;
+  PairContinuationProblem(SubCellSystems& cell, const Parameters& params, const Swept& swept,
                           double precision);
-  void process(const Box<6>& b, std::vector<Box<6>>& children, SearchStats& stats);
+  void process(const BoxType& b, std::vector<BoxType>& children, SearchStats& stats);
   std::vector<UndecidedBox<4>> undecided;  // pair boxes
 
  private:
   SubCellSystems& cell_;
   const Parameters params_;
-  const std::array<int, 2> swept_;
+  const Swept swept_;
   const double precision_;
 };
 
-/// A box of the variables followed by the swept parameters' intervals of `cell`.
-Box<6> with_parameters(const Box<4>& x, const Parameters& cell, std::array<int, 2> swept);
 
 }  // namespace thom

@@ -2,7 +2,7 @@
 
 namespace thom {
 
-SubCellSystems::SubCellSystems(const CaseSystems& cell, const JointDomain& domain, std::array<int, 2> swept)
+SubCellSystems::SubCellSystems(const CaseSystems& cell, const JointDomain& domain, const Swept& swept)
     : cell_(cell), domain_(domain), swept_(swept) {}
 
 CellSystems SubCellSystems::at(const Parameters& p) {
@@ -11,8 +11,9 @@ CellSystems SubCellSystems::at(const Parameters& p) {
   for (int q : swept_)
     if (q >= 0 && width(whole[q]) > 0.0) share *= width(p[q]) / width(whole[q]);
   if (share > kOwnSystems) return CellSystems{cell_.cusp, cell_.ball, cell_.readings, cell_.cover, domain_};
-  const std::array<double, 4> key = {lo(p[swept_[0]]), hi(p[swept_[0]]), swept_[1] >= 0 ? lo(p[swept_[1]]) : 0.0,
-                                     swept_[1] >= 0 ? hi(p[swept_[1]]) : 0.0};
+  std::array<double, 2 * kSwept> key{};  // the sub-box: its swept parameters' bounds
+  for (int k = 0; k < kSwept; ++k)
+    if (swept_[k] >= 0) key[2 * k] = lo(p[swept_[k]]), key[2 * k + 1] = hi(p[swept_[k]]);
   auto it = kept_.find(key);
   if (it == kept_.end()) {
     if (kept_.size() >= kKept) kept_.clear();

@@ -18,6 +18,7 @@
 
 #include "search/case_systems.hpp"
 #include "search/joint_domain.hpp"
+#include "search/swept.hpp"
 
 namespace thom {
 
@@ -35,8 +36,8 @@ struct CellSystems {
 class SubCellSystems {
  public:
   /// The systems of the whole cell (kept by reference) and the parameters that are
-  /// coordinates of the continuation boxes (q2 = −1 for one).
-  SubCellSystems(const CaseSystems& cell, const JointDomain& domain, std::array<int, 2> swept);
+  /// coordinates of the continuation boxes.
+  SubCellSystems(const CaseSystems& cell, const JointDomain& domain, const Swept& swept);
   /// The systems for the parameter sub-box `p` of the cell; valid until the next call.
   CellSystems at(const Parameters& p);
   /// A sub-box at most this share of the cell gets systems of its own.
@@ -47,8 +48,8 @@ class SubCellSystems {
  private:
   const CaseSystems& cell_;
   const JointDomain& domain_;
-  const std::array<int, 2> swept_;
-  std::map<std::array<double, 4>, std::unique_ptr<ParameterSystems>> kept_;
+  const Swept swept_;
+  std::map<std::array<double, 2 * kSwept>, std::unique_ptr<ParameterSystems>> kept_;
 };
 
 }  // namespace thom

@@ -14,9 +14,9 @@ namespace thom {
 
 /// Cusp: joint boxes, cusp system. Node: ball boxes near the diagonal, ball system.
 /// Pair: pairs of joint boxes far from the diagonal, system (3). CuspContinuation: boxes
-/// (θ2, θ3, q1, q2) of J × P where the cusp system must be regular (cusp counts over a
+/// (θ2, θ3, q1, q2, q3) of J × P where the cusp system must be regular (cusp counts over a
 /// parameter box by continuation, cusp_continuation.hpp). BallContinuation,
-/// PairContinuation: boxes (ball or pair coordinates, q1, q2) where the ball system and
+/// PairContinuation: boxes (ball or pair coordinates, q1, q2, q3) where the ball system and
 /// system (3) must be regular (node counts by continuation, node_continuation.hpp).
 /// Collision: boxes of the collision paving, (θ1, θ2, θ3) and their inherited state
 /// (collision/paving.hpp). src/DESIGN.md §Work items. The values are stored in
@@ -33,7 +33,7 @@ enum class SearchKind : int {
 constexpr int kLastSearchKind = 6;
 
 /// A box of up to kFlatDims dimensions as (lo, hi) pairs (unused ones zero).
-constexpr int kFlatDims = 6;
+constexpr int kFlatDims = 7;  // a continuation box of 4 variables and 3 parameters
 using FlatBox = std::array<double, 2 * kFlatDims>;
 
 template <int N>

@@ -8,8 +8,12 @@
 // 2. Certified boundaries ([sweep] witnesses): a leaf left unproved is certified when two
 //    designs inside it are proved with different classes; the oracle must agree with
 //    each witness (counts and internal motion), so the two designs really differ.
+// 3. Cells of the whole classification, r2 wide too: (d3, d4, r2) are all coordinates of
+//    the continuation boxes (src/search/swept.hpp); the oracle must find the counts at
+//    the cell's 8 corners and at random designs inside it.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cstdio>
 #include <iostream>
 #include <random>
@@ -18,6 +22,7 @@
 #include "census.hpp"
 #include "drive.hpp"
 #include "io/boundary_witness.hpp"
+#include "search/swept.hpp"
 #include "thom_oracle.hpp"
 
 namespace thom_test {
@@ -29,9 +34,9 @@ std::string exact(double v) {  // every digit of a double (the oracle parses it 
   return buf;
 }
 
-reference::Design design(double d3, double d4) {
+reference::Design design(double d3, double d4, double r2 = 0.5) {
   reference::Design d;
-  d.d2 = "1", d.r2 = "0.5", d.r3 = "0", d.d3 = exact(d3), d.d4 = exact(d4);
+  d.d2 = "1", d.r2 = exact(r2), d.r3 = "0", d.d3 = exact(d3), d.d4 = exact(d4);
   return d;
 }
 
@@ -66,6 +71,32 @@ const Cell kCells[] = {
     {"d3_2_8_3_2_d4_1_2_1_6", "[2.8, 3.2] / 1", "[1.2, 1.6] / 1", "1e-3"},
 };
 
+// The oracle's counts and internal motion at the corners of a proved cell (of d3, d4 and
+// r2 when it is wide) and at `inside` random designs in it: those of the cell.
+void expect_the_oracles_counts(const thom::CellState& s, const std::string& name, int inside) {
+  const thom::Interval axes[3] = {s.params.d3, s.params.d4, s.params.r2};
+  const int corners = thom::wide_parameter(s.params.r2) ? 8 : 4;
+  std::vector<std::array<double, 3>> points;
+  for (int k = 0; k < corners; ++k)
+    points.push_back({k & 1 ? thom::hi(axes[0]) : thom::lo(axes[0]), k & 2 ? thom::hi(axes[1]) : thom::lo(axes[1]),
+                      k & 4 ? thom::hi(axes[2]) : thom::lo(axes[2])});
+  std::seed_seq seed(name.begin(), name.end());
+  std::mt19937_64 rng(seed);
+  auto in = [&](const thom::Interval& x) { return std::uniform_real_distribution<double>(thom::lo(x), thom::hi(x))(rng); };
+  for (int i = 0; i < inside; ++i) points.push_back({in(axes[0]), in(axes[1]), in(axes[2])});
+  for (const auto& [d3, d4, r2] : points) {
+    const reference::Census census = reference::take_census(design(d3, d4, r2), torus_census());
+    const std::string at = name + " at d3 = " + exact(d3) + ", d4 = " + exact(d4) + ", r2 = " + exact(r2);
+    ASSERT_EQ(census.unresolved_cusp_candidates + census.unresolved_node_candidates, 0) << at;
+    EXPECT_EQ(census.cusps.size(), s.report.cusps.size()) << at;
+    EXPECT_EQ(census.nodes.size(), s.report.nodes.size()) << at;
+    EXPECT_EQ(!census.internal_motion.empty(), s.internal_motion.everywhere()) << at;
+  }
+  std::cout << name << ": " << s.report.cusps.size() << " cusps, " << s.report.nodes.size() << " nodes, "
+            << (s.internal_motion.everywhere() ? "internal motion" : "no internal motion") << "; oracle agrees at "
+            << points.size() << " designs" << std::endl;
+}
+
 class ChartCell : public ::testing::TestWithParam<Cell> {};
 
 TEST_P(ChartCell, CuspAndNodeCountsAreProvedAndTheOracleFindsThemInside) {
@@ -78,22 +109,7 @@ TEST_P(ChartCell, CuspAndNodeCountsAreProvedAndTheOracleFindsThemInside) {
                                                 << s.report.node_undecided.size() << " + "
                                                 << s.report.pair_undecided.size() << " boxes undecided";
   EXPECT_TRUE(s.report.cusps_at_centre && s.report.nodes_at_centre) << "counts proved for the cell, not a point";
-  const double a = thom::lo(s.params.d3), b = thom::hi(s.params.d3), u = thom::lo(s.params.d4), v = thom::hi(s.params.d4);
-  std::vector<std::pair<double, double>> points = {{a, u}, {a, v}, {b, u}, {b, v}};
-  std::seed_seq seed(cell.name.begin(), cell.name.end());
-  std::mt19937_64 rng(seed);
-  for (int i = 0; i < 4; ++i)
-    points.push_back({std::uniform_real_distribution<double>(a, b)(rng), std::uniform_real_distribution<double>(u, v)(rng)});
-  for (const auto& [d3, d4] : points) {
-    const reference::Census census = reference::take_census(design(d3, d4), torus_census());
-    ASSERT_EQ(census.unresolved_cusp_candidates + census.unresolved_node_candidates, 0) << d3 << ", " << d4;
-    EXPECT_EQ(census.cusps.size(), s.report.cusps.size()) << cell.name << " at d3 = " << d3 << ", d4 = " << d4;
-    EXPECT_EQ(census.nodes.size(), s.report.nodes.size()) << cell.name << " at d3 = " << d3 << ", d4 = " << d4;
-    EXPECT_EQ(!census.internal_motion.empty(), s.internal_motion.everywhere()) << cell.name;
-  }
-  std::cout << cell.name << ": " << s.report.cusps.size() << " cusps, " << s.report.nodes.size() << " nodes, "
-            << (s.internal_motion.everywhere() ? "internal motion" : "no internal motion") << "; oracle agrees at "
-            << points.size() << " designs" << std::endl;
+  expect_the_oracles_counts(s, cell.name, 4);
 }
 
 INSTANTIATE_TEST_SUITE_P(ChartR2Half, ChartCell, ::testing::ValuesIn(kCells),
@@ -141,6 +157,37 @@ TEST(BoundaryLeaves, CertifiedBoundariesHaveTwoDesignsThatTheOracleSeparates) {
   EXPECT_GT(straddling, 0u);
   std::cout << leaves.size() << " boundary leaves, " << certified << " certified, " << straddling
             << " straddling the onset" << std::endl;
+}
+
+// A cell 0.2 × 0.2 × 0.1 of the classification (4 cusps and 2 nodes for every robot of
+// it): r2 was an interval coefficient of the continuation boxes, never narrowed by
+// sub-box systems, and the cell gave up; with r2 a coordinate too it is proved.
+TEST(ClassificationCell, CountsAreProvedOverD3D4AndR2AndTheOracleFindsThemInside) {
+  const std::string text = sweep_text("[2.4, 2.6] / 1", "[0.4, 0.6] / 1", true, 0, 0) + "r2 = [0.45, 0.55] / 1\n";
+  const thom::JobConfig c = thom::parse_config("classification_cell.cfg", text);
+  const thom::RunRecord run = thom::drive::finished(c);
+  ASSERT_EQ(run.cells.size(), 1u);
+  const thom::CellState& s = run.cells[0];
+  ASSERT_TRUE(thom::wide_parameter(s.params.r2));
+  ASSERT_EQ(s.status, thom::CellStatus::Proved) << s.report.cusp_undecided.size() << " + "
+                                                << s.report.node_undecided.size() << " + "
+                                                << s.report.pair_undecided.size() << " boxes undecided";
+  EXPECT_TRUE(s.report.cusps_at_centre && s.report.nodes_at_centre);
+  expect_the_oracles_counts(s, "classification_cell", 4);
+}
+
+// The swept coordinates: the (at most three) widest parameters, relative, in index order.
+TEST(SweptParameters, TheThreeWidestRelativeBecomeCoordinates) {
+  thom::Parameters p;
+  p.d2 = thom::Interval(1.0), p.d3 = thom::Interval(2.0, 2.2, true), p.d4 = thom::Interval(0.4, 0.6, true);
+  p.r2 = thom::Interval(0.45, 0.55, true), p.r3 = thom::Interval(0.0, 0.01, true);
+  EXPECT_EQ(thom::interval_parameters(p), (thom::Swept{1, 2, 3}));  // r3's 0.01 is the narrowest
+  p.r3 = thom::Interval(0.0, 0.3, true);  // now d3's 0.2 / 2.2 is
+  EXPECT_EQ(thom::interval_parameters(p), (thom::Swept{2, 3, 4}));
+  p.d4 = p.r2 = p.r3 = thom::Interval(0.5);
+  EXPECT_EQ(thom::interval_parameters(p), (thom::Swept{1, -1, -1}));
+  p.d3 = thom::Interval(2.0, 2.0 + 1e-12, true);  // a decimal's enclosure is no coordinate
+  EXPECT_FALSE(thom::interval_parameters(p).has_value());
 }
 
 }  // namespace

@@ -1,7 +1,7 @@
 // Tolerance boxes (issue 11, item 6): cases a, b and e with d2, d3, d4 and r2 each known
 // only to ±0.005, J the whole torus. Both counts must be proved for every robot of the
-// box (by continuation: four wide parameters, the two widest as coordinates, the others
-// interval coefficients; src/DESIGN.md §Continuation), and the oracle's census must find
+// box (by continuation: four wide parameters, the three widest as coordinates, the other
+// an interval coefficient; src/DESIGN.md §Continuation), and the oracle's census must find
 // those counts at the 16 corners, the centre and seeded interior designs; the centre's
 // certified boxes must hold the centre's roots. And a box across a count change must not
 // be proved.
