@@ -53,7 +53,8 @@ std::string home_of(const std::string& key) {
   if (parameter_index(key) >= 0) return "manipulator";
   if (listed(kSearchKeys, key)) return "search";
   if (listed(kOutputKeys, key)) return "output";
-  if (key == "refine_depth" || key == "verify" || key == "witnesses" || key == "give_up") return "sweep";
+  if (key == "refine_depth" || key == "verify" || key == "witnesses" || key == "give_up" || key == "cell_budget")
+    return "sweep";
   return "";
 }
 
@@ -148,6 +149,10 @@ void read_sweep(JobConfig& c, const ConfigSite& at, const std::string& v) {
   }
   if (at.key == "give_up") {
     c.sweep.give_up = read_yes_no(at, v);
+    return;
+  }
+  if (at.key == "cell_budget") {
+    c.sweep.cell_budget = static_cast<std::uint64_t>(read_integer(at, v, 0));
     return;
   }
   if (at.key == "witnesses") {

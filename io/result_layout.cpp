@@ -133,7 +133,7 @@ void CellColumns::add(const CellState& c) {
   put_value(status, static_cast<int>(c.status));
   put_value(complete, c.complete ? 1 : 0);
   auto code = [&](bool searched_, bool at_centre) -> std::int8_t {
-    if (!searched_) return 0;
+    if (!searched_) return c.report.straddling ? 4 : 0;
     return c.report.given_up ? 3 : at_centre ? 2 : 1;
   };
   put_value(searched, code(c.report.cusps_searched, c.report.cusps_at_centre));
@@ -158,11 +158,15 @@ CellState CellColumns::at(std::size_t i) const {
   if (s < 0 || s > 3) throw h5::LayoutError("'/cells/status' holds an unknown status " + std::to_string(s));
   c.status = static_cast<CellStatus>(s);
   c.complete = complete.values[i] != 0;
-  c.report.cusps_searched = searched.row(i)[0] != 0;
+  for (const int k : {0, 1})
+    if (searched.row(i)[k] < 0 || searched.row(i)[k] > 4)
+      throw h5::LayoutError("'/cells/searched' holds an unknown code " + std::to_string(searched.row(i)[k]));
+  c.report.cusps_searched = searched.row(i)[0] != 0 && searched.row(i)[0] != 4;
   c.report.cusps_at_centre = searched.row(i)[0] == 2;
-  c.report.nodes_searched = searched.row(i)[1] != 0;
+  c.report.nodes_searched = searched.row(i)[1] != 0 && searched.row(i)[1] != 4;
   c.report.nodes_at_centre = searched.row(i)[1] == 2;
   c.report.given_up = searched.row(i)[0] == 3 || searched.row(i)[1] == 3;
+  c.report.straddling = searched.row(i)[0] == 4 || searched.row(i)[1] == 4;
   const int r = role.values[i];
   if (r < 0 || r > 2) throw h5::LayoutError("'/cells/role' holds an unknown role " + std::to_string(r));
   c.role = static_cast<CellRole>(r);

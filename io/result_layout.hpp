@@ -229,7 +229,8 @@ struct CellColumns : Columns<CellColumns> {
       {{"columns", "cusps,nodes"},
        {"meaning",
         "0 not searched, 1 searched, 2 by continuation (count proved for the cell, boxes of the centre), "
-        "3 given up at the first undecided box (a sweep cell not proved: no count, no box kept)"}});
+        "3 given up at the first undecided box or past cell_budget (a sweep cell not proved: no count, no box kept), "
+        "4 not searched: the box may straddle the onset of internal motion (no count holds for all of it)"}});
     v("/role", s.role, {{"meaning", kRoleMeaning}});
     v("/verifies", s.verifies), v("/sample", s.sample);
     v("/cusp_stats", s.cusp_stats, {{"columns", kStatsColumns}});

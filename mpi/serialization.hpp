@@ -43,7 +43,7 @@ static_assert(fields_are<PavingBox, 4>(), "PavingBox changed: update mpi/seriali
 static_assert(fields_are<WorkItem, 4>(), "WorkItem changed: update mpi/serialization.hpp");
 static_assert(fields_are<ItemResult, 12>(), "ItemResult changed: update mpi/serialization.hpp");
 static_assert(fields_are<NodeRecord, 5>(), "NodeRecord changed: update mpi/serialization.hpp");
-static_assert(fields_are<CaseReport, 16>(), "CaseReport changed: update mpi/serialization.hpp");
+static_assert(fields_are<CaseReport, 17>(), "CaseReport changed: update mpi/serialization.hpp");
 static_assert(fields_are<InternalMotion, 4>(), "InternalMotion changed: update mpi/serialization.hpp");
 static_assert(fields_are<CellResolution, 3>(), "CellResolution changed: update mpi/serialization.hpp");
 static_assert(fields_are<Unit, 4>(), "Unit changed: update mpi/serialization.hpp");  // `items` stays home
@@ -137,7 +137,7 @@ template <class Ar>
 void serialize(Ar& ar, thom::CaseReport& r, unsigned) {
   ar & r.cusps & r.nodes & r.cusp_undecided & r.node_undecided & r.pair_undecided & r.cusp_stats & r.node_stats &
       r.cusp_seconds & r.node_seconds & r.ball_roots_at_cusps & r.cusps_without_ball_root & r.cusps_searched &
-      r.nodes_searched & r.cusps_at_centre & r.nodes_at_centre & r.given_up;
+      r.nodes_searched & r.cusps_at_centre & r.nodes_at_centre & r.given_up & r.straddling;
 }
 
 template <class Ar>

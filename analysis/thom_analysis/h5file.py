@@ -67,6 +67,8 @@ class ThomResult:
         self.indeterminate = groups["indeterminate"]
         self.singular_set = groups["singular_set"]
         self.sweep = sweep  # None for a single case
+        # A single case's /cells/searched codes (cusps, nodes): 0 and 4 not searched.
+        self.searched = None
 
     @property
     def name(self):
@@ -151,7 +153,10 @@ def _read(path, f):
     sweep = _read_sweep(path, f) if int(attrs["sweep"]) == 1 else None
     cells = len(sweep.status) if sweep is not None else 1
     _check_cells(path, groups, cells)
-    return ThomResult(path, attrs, parameters, groups, sweep)
+    result = ThomResult(path, attrs, parameters, groups, sweep)
+    if sweep is None and "/cells/searched" in f:  # a single case: (cusps, nodes), io/FORMAT.md
+        result.searched = tuple(int(v) for v in _dataset(path, f, "/cells/searched", (2,))[0])
+    return result
 
 
 def _check_digest(path, f):

@@ -76,11 +76,16 @@ def summary_table(result):
     """One row like a line of the paper's Table 2 (counts over all cells of a sweep)."""
     a = result.attrs
     optional = (lambda key: int(a[key]) if key in a else None)
+
+    def count(found, k):  # a single case whose search did not run has no count
+        if result.searched is None or result.searched[k] not in (0, 4):
+            return len(found)
+        return "not searched" + (" (may straddle the onset of internal motion)" if result.searched[k] == 4 else "")
     row = [
         result.name, a["status"], int(a["ranks"]),
-        float(a["cusp_precision"]), len(result.cusps.joint), len(result.indeterminate.cusp),
+        float(a["cusp_precision"]), count(result.cusps.joint, 0), len(result.indeterminate.cusp),
         bool(a["cusps_proved"]), float(a["cusp_seconds"]),
-        float(a["node_precision"]), len(result.nodes.joint), len(result.indeterminate.node),
+        float(a["node_precision"]), count(result.nodes.joint, 1), len(result.indeterminate.node),
         len(result.indeterminate.pair), bool(a["nodes_proved"]), float(a["node_seconds"]),
         float(a["wall_seconds"]), optional("cusp_boxes"), optional("node_boxes"),
     ]

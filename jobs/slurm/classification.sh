@@ -6,9 +6,10 @@
 #   jobs/slurm/classification.sh [SLICES] [extra sbatch options]
 #
 # SLICES (default 64): array tasks per volume. Each task runs THOM_RANKS ranks (default
-# 32 here: one master, 31 workers) for THOM_TIME (default 04:00:00). The cost model is in
-# the README ("Sweeps, clusters and SLURM"): about 20 s of one core per 0.1-cell with
-# cusps and nodes, so a volume of 27,436 cells (plus refinement) is ~170 core-hours.
+# 32 here: one master, 31 workers) for THOM_TIME (default 04:00:00). The cost is in the
+# README ("The whole classification"): 5.7 s of one core per 0.1-cell measured on 40
+# random cells (tests/bench/run_classification_cells), so a volume of 27,436 cells is
+# ~43 core-hours for the grid, ~110 with refinement, witnesses and verification.
 set -euo pipefail
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
 slices=${1:-64}

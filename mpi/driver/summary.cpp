@@ -30,7 +30,11 @@ void print_case(std::ostream& out, const RunRecord& run, const CellState& c) {
     out << "internal motion: none\n";
   } else {
     out << "internal motion: " << im.lines.size() << " line(s)";
-    if (im.set_aside) {
+    if (r.straddling) {
+      out << " for some robots of the box, not provably for all (it may straddle the onset of internal "
+             "motion, d4 = d3 at r3 = 0):";
+      for (const Interval& l : im.lines) out << fmt(" theta3 in [%.9f, %.9f]", lo(l), hi(l));
+    } else if (im.set_aside) {
       out << ", bands set aside unsearched (counts not proved: det Df does not factor, or p_x is not "
              "proved to cross zero at a line, as at the double line of the onset d4 = d3, r3 = 0):";
       for (const Interval& b : im.bands) out << fmt(" theta3 in [%.9f, %.9f]", lo(b), hi(b));
@@ -40,6 +44,9 @@ void print_case(std::ostream& out, const RunRecord& run, const CellState& c) {
     }
     out << "\n";
   }
+  if (r.straddling)
+    out << "cusps, nodes: not searched: some robots of the box may have internal motion and others not (two\n"
+           "  classes), so no count can hold for all of it (split the box at the onset, or sweep it)\n";
   if (r.cusps_searched) {
     out << "cusps: " << r.cusps.size() << (r.cusps_proved() ? " (proved; nothing undecided)" : " certified, ")
         << (r.cusps_proved() ? "" : std::to_string(r.cusp_undecided.size()) + " boxes undecided") << posture_tag(c)
@@ -81,7 +88,8 @@ void print_sweep(std::ostream& out, const CellState* cells, std::size_t n) {
   }
   out << "sweep: " << n_sweep << " cells, " << leaves << " leaves, " << proved << " proved, " << leaves - proved
       << " boundary/undecided";
-  if (given_up > 0) out << " (" << given_up << " cells given up at their first undecided box)";
+  if (given_up > 0)
+    out << " (" << given_up << " cells given up at their first undecided box or past their cell_budget)";
   out << "\n";
   auto count_of = [](int n, const char* what) {
     return n < 0 ? std::string(what) + " not searched" : std::to_string(n) + " " + what;

@@ -4,6 +4,8 @@
 #include <bit>
 #include <cfenv>
 
+#include "search/swept.hpp"
+
 namespace thom {
 namespace {
 
@@ -99,8 +101,14 @@ std::vector<Parameters> witness_designs(const Parameters& cell, const SweepSpec&
 
 SearchSettings cell_settings(const JobConfig& config, CellRole role) {
   SearchSettings s = config.search;
-  s.skip_straddling = role == CellRole::Sweep && config.sweep.active();
-  s.give_up_unproved = s.skip_straddling && config.sweep.give_up;
+  // A sweep cell, or a single box of wide parameters (tolerances), that may straddle the
+  // onset of internal motion holds robots of two classes: no count holds for all of them,
+  // and the continuation would run through lines that only some have, for minutes.
+  const bool wide = config.sweep.active() || interval_parameters(config.manipulator).has_value();
+  s.skip_straddling = role == CellRole::Sweep && wide;
+  const bool sweep_cell = role == CellRole::Sweep && config.sweep.active();
+  s.give_up_unproved = sweep_cell && config.sweep.give_up;
+  s.give_up_after_boxes = sweep_cell ? config.sweep.cell_budget : 0;
   if (role != CellRole::Sweep) {
     s.band_width = config.search.band();
     s.cusp_precision = std::min(config.search.cusp_precision, kVerifyCuspPrecision);

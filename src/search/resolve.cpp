@@ -190,6 +190,7 @@ CaseReport CaseCollector::resolve(const CaseAnalysis& analysis) const {
   rep.nodes_at_centre = analysis.by_continuation() && s.search_nodes;
   const CaseSystems& point = analysis.search_systems();
   rep.nodes_searched = s.search_nodes && !analysis.skipped();
+  rep.straddling = analysis.skipped();
   if (given_up(s)) {  // the same report however far the search went
     rep.given_up = true;
     rep.cusps_at_centre = rep.nodes_at_centre = false;

@@ -26,6 +26,9 @@ struct CaseReport {
   bool nodes_at_centre = false;  // the same for the nodes (node_continuation.hpp)
   bool given_up = false;  // a sweep cell whose search stopped at its first undecided box
                           // (SearchSettings::give_up_unproved): no count, no box kept
+  bool straddling = false;  // not searched: some robots of the box may have internal motion
+                            // and others not (SearchSettings::skip_straddling); no count
+                            // holds for all of them
 
   /// Counts hold for every parameter of the box: nothing left undecided.
   bool cusps_proved() const { return cusps_searched && !given_up && cusp_undecided.empty(); }
@@ -50,8 +53,12 @@ struct CaseCollector {
   void add(const ItemResult& r);
   /// Some box is left undecided.
   bool any_undecided() const { return !cusp_undecided.empty() || !node_undecided.empty() || !pair_undecided.empty(); }
-  /// The search of a cell that gives up at its first undecided box may stop (or has).
-  bool given_up(const SearchSettings& s) const { return s.give_up_unproved && any_undecided(); }
+  /// The search of a cell that gives up (at its first undecided box, or past its box
+  /// budget) may stop (or has).
+  bool given_up(const SearchSettings& s) const {
+    return (s.give_up_unproved && any_undecided()) ||
+           (s.give_up_after_boxes > 0 && cusp_stats.boxes + node_stats.boxes > s.give_up_after_boxes);
+  }
   CaseReport resolve(const CaseAnalysis& analysis) const;
 };
 

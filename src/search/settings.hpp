@@ -1,6 +1,7 @@
 // What a search is asked to do: the joint box, precisions and solver choices.
 #pragma once
 
+#include <cstdint>
 #include <memory>
 
 #include "arith/interval.hpp"
@@ -35,6 +36,11 @@ struct SearchSettings {
   // the first undecided box, and the cell is reported given up (nothing of it is kept:
   // which box came first depends on how the work was cut). src/DESIGN.md §Work items.
   bool give_up_unproved = false;
+  // > 0: a sweep cell whose searches need more boxes than this is given up too (a bound
+  // on the cost of a hard cell, which refinement then splits). Whether the searches of a
+  // cell need more is fixed by the cell alone (the box count of a full search does not
+  // depend on how the work was cut), so the verdict is the same for any number of ranks.
+  std::uint64_t give_up_after_boxes = 0;
 
   double band() const { return band_width > 0.0 ? band_width : cusp_precision; }
   /// The floor of a search of this precision.

@@ -40,16 +40,26 @@ class SubCellSystems {
   SubCellSystems(const CaseSystems& cell, const JointDomain& domain, const Swept& swept);
   /// The systems for the parameter sub-box `p` of the cell; valid until the next call.
   CellSystems at(const Parameters& p);
+  ~SubCellSystems();
+  SubCellSystems(const SubCellSystems&) = delete;
+  SubCellSystems& operator=(const SubCellSystems&) = delete;
   /// A sub-box at most this share of the cell gets systems of its own.
   static constexpr double kOwnSystems = 0.5;
   /// Sub-boxes kept at most (then all are dropped: a cache, results do not change).
-  static constexpr std::size_t kKept = 512;
+  /// With three swept parameters 512 thrashed: a cell 0.2 × 0.2 × 0.1 took 32 s with
+  /// 512, 18 s with 2048 (and no less with 16384); about 70 KB each.
+  static constexpr std::size_t kKept = 2048;
+  /// Sub-boxes kept by all the cells of a process together at most (then every cell's
+  /// are dropped): a process holds the analyses of many open cells (a sweep's master
+  /// all of them), which filled would hold kKept each.
+  static constexpr std::size_t kProcessKept = 4096;
 
  private:
   const CaseSystems& cell_;
   const JointDomain& domain_;
   const Swept swept_;
   std::map<std::array<double, 2 * kSwept>, std::unique_ptr<ParameterSystems>> kept_;
+  void drop();
 };
 
 }  // namespace thom

@@ -20,6 +20,7 @@ struct SweepSpec {
   std::vector<SweepAxis> axes;
   int refine_depth = 0;  // adaptive refinement of cells whose counts are not proved
   bool give_up = true;   // a cell's search stops at its first undecided box
+  std::uint64_t cell_budget = 0;  // > 0: a cell whose searches need more boxes gives up
   bool active() const { return !axes.empty(); }
 };
 

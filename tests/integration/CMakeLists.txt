@@ -17,6 +17,12 @@ add_test(NAME sweep_ranks
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/sweep_ranks_test.py $<TARGET_FILE:thom_mpi>
           ${MPIEXEC_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/sweep_ranks.cfg ${CMAKE_CURRENT_BINARY_DIR}/sweep_ranks)
 set_tests_properties(sweep_ranks PROPERTIES TIMEOUT 900 LABELS integration)
+# ... and with [sweep] cell_budget: whether a cell passes it does not depend on the ranks
+add_test(NAME sweep_ranks_budget
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/sweep_ranks_test.py $<TARGET_FILE:thom_mpi>
+          ${MPIEXEC_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/sweep_ranks_budget.cfg
+          ${CMAKE_CURRENT_BINARY_DIR}/sweep_ranks_budget)
+set_tests_properties(sweep_ranks_budget PROPERTIES TIMEOUT 900 LABELS integration)
 
 # ---- [search] item_budget: units cut at a small budget give the result of a run without
 # budget, serially and with 1 and 3 workers (a robot where one item dominates, a sweep)

@@ -311,6 +311,18 @@ TEST(JobConfigError, BadItemBudget) {
   expect_error(kManipulator + "[sweep]\nitem_budget = 2\n", 7, "item_budget", "it belongs in [search]");
 }
 
+TEST(JobConfig, CellBudget) {
+  EXPECT_EQ(parse(kManipulator).sweep.cell_budget, 0u);  // no budget
+  EXPECT_EQ(parse(kManipulator + "[sweep]\ncell_budget = 150000\n").sweep.cell_budget, 150000u);
+}
+
+TEST(JobConfigError, BadCellBudget) {
+  expect_error(kManipulator + "[sweep]\ncell_budget = -1\n", 7, "cell_budget", "at least 0");
+  for (const std::string n : {"2.5", "x", "1e5"})
+    expect_error(kManipulator + "[sweep]\ncell_budget = " + n + "\n", 7, "cell_budget", "expected a whole number");
+  expect_error(kManipulator + "[search]\ncell_budget = 2\n", 7, "cell_budget", "it belongs in [sweep]");
+}
+
 TEST(JobConfig, Floor) {
   EXPECT_EQ(parse(kManipulator).search.floor, 1e-12);
   EXPECT_EQ(parse(kManipulator + "[search]\nfloor = 1e-9\n").search.floor, 1e-9);

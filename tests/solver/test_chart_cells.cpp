@@ -8,7 +8,9 @@
 // 2. Certified boundaries ([sweep] witnesses): a leaf left unproved is certified when two
 //    designs inside it are proved with different classes; the oracle must agree with
 //    each witness (counts and internal motion), so the two designs really differ.
-// 3. Cells of the whole classification, r2 wide too: (d3, d4, r2) are all coordinates of
+// 3. A single tolerance box across the onset of internal motion holds two classes: it
+//    is not searched, and says so; one where every robot has the lines is searched.
+// 4. Cells of the whole classification, r2 wide too: (d3, d4, r2) are all coordinates of
 //    the continuation boxes (src/search/swept.hpp); the oracle must find the counts at
 //    the cell's 8 corners and at random designs inside it.
 #include <gtest/gtest.h>
@@ -157,6 +159,59 @@ TEST(BoundaryLeaves, CertifiedBoundariesHaveTwoDesignsThatTheOracleSeparates) {
   EXPECT_GT(straddling, 0u);
   std::cout << leaves.size() << " boundary leaves, " << certified << " certified, " << straddling
             << " straddling the onset" << std::endl;
+}
+
+// d3 = d4 = [1.29, 1.31]: robots with d4 > d3 have the lines θ3 = ±arccos(−d3/d4), those
+// with d4 < d3 none (the oracle at two corners says so). The continuation ran through
+// lines only some robots have, for minutes; now the box is answered at once, as a sweep
+// cell across the onset is: not searched, no count.
+TEST(OnsetBox, ASingleBoxAcrossTheOnsetIsNotSearchedAndOneInsideIs) {
+  const auto single = [](const std::string& d3, const std::string& d4) {
+    return "[manipulator]\nd2 = 1\nr2 = 0.5\nr3 = 0\nd3 = " + d3 + "\nd4 = " + d4 +
+           "\n[search]\ntheta2 = [-3.14159265358979324, 3.14159265358979324]\n"
+           "theta3 = [-3.14159265358979324, 3.14159265358979324]\ncusp_precision = 5e-3\n";
+  };
+  ASSERT_FALSE(reference::take_census(design(1.29, 1.31), torus_census()).internal_motion.empty());
+  ASSERT_TRUE(reference::take_census(design(1.31, 1.29), torus_census()).internal_motion.empty());
+  const thom::RunRecord across = thom::drive::finished(thom::parse_config("onset.cfg", single("[1.29, 1.31]", "[1.29, 1.31]")));
+  ASSERT_EQ(across.cells.size(), 1u);
+  const thom::CaseReport& r = across.cells[0].report;
+  EXPECT_TRUE(r.straddling);
+  EXPECT_TRUE(across.cells[0].internal_motion.may_straddle());
+  EXPECT_FALSE(r.cusps_searched || r.nodes_searched || r.cusps_proved() || r.nodes_proved());
+  EXPECT_EQ(r.cusp_stats.boxes + r.node_stats.boxes, 0u);
+
+  const thom::RunRecord inside = thom::drive::finished(thom::parse_config("inside.cfg", single("[1.0, 1.1]", "[2.0, 2.1]")));
+  const thom::CellState& s = inside.cells[0];
+  EXPECT_FALSE(s.report.straddling);
+  ASSERT_TRUE(s.internal_motion.everywhere());
+  ASSERT_TRUE(s.report.cusps_proved() && s.report.nodes_proved());
+  expect_the_oracles_counts(s, "inside", 2);
+}
+
+// [sweep] cell_budget: a cell whose searches need more boxes than the budget is given up
+// (not proved, no count); with a budget above what its proof takes, the cell is proved as
+// without one, with the oracle's counts.
+TEST(CellBudget, ACellNeedingMoreBoxesIsGivenUpAndOneWithinItIsProved) {
+  const std::string text = sweep_text("[2.0, 2.1] / 1", "[1.0, 1.1] / 1", true, 0, 0);
+  const thom::RunRecord free_run = thom::drive::finished(thom::parse_config("free.cfg", text));
+  const thom::CellState& free = free_run.cells[0];
+  ASSERT_EQ(free.status, thom::CellStatus::Proved);
+  const std::uint64_t boxes = free.report.cusp_stats.boxes + free.report.node_stats.boxes;
+  ASSERT_GT(boxes, 1000u);
+
+  const thom::RunRecord over = thom::drive::finished(
+      thom::parse_config("over.cfg", text + "cell_budget = " + std::to_string(boxes / 2) + "\n"));
+  EXPECT_EQ(over.cells[0].status, thom::CellStatus::Boundary);
+  EXPECT_TRUE(over.cells[0].report.given_up);
+  EXPECT_FALSE(over.cells[0].report.cusps_proved() || over.cells[0].report.nodes_proved());
+
+  const thom::RunRecord within = thom::drive::finished(
+      thom::parse_config("within.cfg", text + "cell_budget = " + std::to_string(boxes) + "\n"));
+  const thom::CellState& s = within.cells[0];
+  ASSERT_EQ(s.status, thom::CellStatus::Proved);
+  EXPECT_EQ(s.report.cusp_stats.boxes + s.report.node_stats.boxes, boxes);
+  expect_the_oracles_counts(s, "within", 2);
 }
 
 // A cell 0.2 × 0.2 × 0.1 of the classification (4 cusps and 2 nodes for every robot of
