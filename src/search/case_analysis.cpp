@@ -69,7 +69,6 @@ CaseAnalysis::CaseAnalysis(const Parameters& params, const SearchSettings& setti
 
 std::vector<WorkItem> CaseAnalysis::initial_items(std::int32_t cell, std::uint64_t& next_id) const {
   std::vector<WorkItem> items;
-  if (skipped()) return items;
   auto add_all = [&](SearchKind kind, const std::vector<FlatBox>& boxes) {
     for (const FlatBox& b : boxes) {
       WorkItem w;
@@ -92,7 +91,7 @@ std::vector<WorkItem> CaseAnalysis::initial_items(std::int32_t cell, std::uint64
       if (!(b[0] > b[5])) out.push_back(b);
     return out;
   };
-  if (settings_.search_cusps) {
+  if (settings_.search_cusps && !skipped()) {
     std::vector<FlatBox> boxes;
     for (const Box<2>& piece : domain_.outside_bands())
       split_grid<2>(piece, {settings_.cusp_split, settings_.cusp_split}, boxes);
@@ -104,7 +103,7 @@ std::vector<WorkItem> CaseAnalysis::initial_items(std::int32_t cell, std::uint64
       add_all(SearchKind::CuspContinuation, boxes);
     }
   }
-  if (settings_.search_nodes) {
+  if (settings_.search_nodes && !skipped()) {
     std::vector<FlatBox> boxes;
     split_grid<4>(ball, ball_parts, boxes);
     add_all(SearchKind::Node, boxes);

@@ -28,7 +28,8 @@ class CaseAnalysis {
   const InternalMotion& internal_motion() const { return im_; }
   /// A sweep cell that may straddle the onset of internal motion (some of its robots may
   /// have lines, not all provably): it is a boundary whatever its counts, so nothing is
-  /// searched (settings.skip_straddling; src/DESIGN.md §Internal motion).
+  /// searched for cusps and nodes (settings.skip_straddling; src/DESIGN.md §Internal
+  /// motion); a collision paving, which holds for every robot of the box, still is.
   bool skipped() const { return settings_.skip_straddling && im_.may_straddle(); }
   /// The systems of the whole parameter box.
   const CaseSystems& box_systems() const { return *box_; }
