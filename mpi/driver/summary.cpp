@@ -30,18 +30,16 @@ void print_case(std::ostream& out, const RunRecord& run, const CellState& c) {
     out << "internal motion: none\n";
   } else {
     out << "internal motion: " << im.lines.size() << " line(s)";
-    if (r.straddling) {
+    const bool bands = im.set_aside && !r.straddling;  // else the lines themselves are listed
+    if (r.straddling)
       out << " for some robots of the box, not provably for all (it may straddle the onset of internal "
              "motion, d4 = d3 at r3 = 0):";
-      for (const Interval& l : im.lines) out << fmt(" theta3 in [%.9f, %.9f]", lo(l), hi(l));
-    } else if (im.set_aside) {
+    else if (bands)
       out << ", bands set aside unsearched (counts not proved: det Df does not factor, or p_x is not "
              "proved to cross zero at a line, as at the double line of the onset d4 = d3, r3 = 0):";
-      for (const Interval& b : im.bands) out << fmt(" theta3 in [%.9f, %.9f]", lo(b), hi(b));
-    } else {
+    else
       out << " (searched through; roots on them are no cusps or nodes):";
-      for (const Interval& l : im.lines) out << fmt(" theta3 in [%.9f, %.9f]", lo(l), hi(l));
-    }
+    for (const Interval& b : bands ? im.bands : im.lines) out << fmt(" theta3 in [%.9f, %.9f]", lo(b), hi(b));
     out << "\n";
   }
   if (r.straddling)

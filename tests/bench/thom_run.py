@@ -133,3 +133,13 @@ def run_version(exe):
     subprocess.run([exe, "--version"], env=dict(os.environ, **MPI_ENV), check=True,
                    stdout=subprocess.DEVNULL)
     return time.monotonic() - t0
+
+
+def one_cell(out):
+    """The figures of a one-cell sweep's result file: /sweep status, cusp and node counts,
+    the /cells/searched codes and the boxes of both searches."""
+    with h5py.File(out, "r") as f:
+        return {"status": int(f["sweep/status"][0]),
+                "cusps": int(f["sweep/cusps"][0]), "nodes": int(f["sweep/nodes"][0]),
+                "searched": f["cells/searched"][0].tolist(),
+                "boxes": int(f["cells/cusp_stats"][0][0] + f["cells/node_stats"][0][0])}
