@@ -3,6 +3,8 @@
 #include <map>
 #include <tuple>
 
+#include "search/internal_motion.hpp"
+
 namespace thom {
 namespace {
 
@@ -40,6 +42,7 @@ std::vector<BoundaryRecord> certify_boundaries(const RunRecord& run) {
           break;
         }
     if (b.first >= 0) b.verdict = BoundaryVerdict::Certified;
+    else if (reaches_the_onset(c.params)) b.verdict = BoundaryVerdict::Onset;
     else if (open.count(cell)) b.verdict = BoundaryVerdict::Pending;
     else b.verdict = proved.size() >= 2 ? BoundaryVerdict::SameClass : BoundaryVerdict::TooFewProved;
     out.push_back(b);
@@ -51,7 +54,8 @@ BoundaryTally tally_boundaries(const std::vector<BoundaryRecord>& records) {
   BoundaryTally t;
   for (const BoundaryRecord& b : records) {
     ++t.leaves;
-    if (b.verdict == BoundaryVerdict::Certified) ++t.certified;
+    if (b.verdict == BoundaryVerdict::Onset) ++t.onset;
+    if (b.verdict == BoundaryVerdict::Certified || b.verdict == BoundaryVerdict::Onset) ++t.certified;
     else if (b.verdict == BoundaryVerdict::Pending) ++t.pending;
     else ++t.unexplained;
   }

@@ -3,7 +3,9 @@
 // when two of the point designs drawn inside it are proved (each a single robot, fully
 // proved) with different classes: a different cusp count, node count, or one with
 // internal motion and one without. Then no single class holds for the whole leaf, and a
-// count-changing design lies inside it. Pure bookkeeping over a run's records.
+// count-changing design lies inside it. A leaf that holds a robot at the onset of
+// internal motion (one double line, where its neighbours have none or two) is a boundary
+// by that alone (src/search/internal_motion.hpp). Pure bookkeeping over a run's records.
 #pragma once
 
 #include <cstdint>
@@ -18,10 +20,13 @@ enum class BoundaryVerdict : std::int8_t {
   SameClass = 1,    // every proved witness has the same class: unexplained
   TooFewProved = 2, // fewer than two witnesses proved: unexplained
   Pending = 3,      // witnesses still running (interrupted run)
+  Onset = 4,        // certified without witnesses: the leaf holds a robot at the onset of
+                    // internal motion (reaches_the_onset: d3 = d4 at r3 = β3 = 0)
 };
 inline constexpr const char* kBoundaryVerdictMeaning =
     "0 certified (two proved designs of different classes), 1 unexplained: the proved designs agree, "
-    "2 unexplained: fewer than two designs proved, 3 witnesses not finished";
+    "2 unexplained: fewer than two designs proved, 3 witnesses not finished, "
+    "4 certified: the leaf holds a robot at the onset of internal motion (d3 = d4, r3 = beta3 = 0: one double line)";
 
 struct BoundaryRecord {
   std::int32_t cell = -1;  // the boundary leaf (a sweep cell, status Boundary)
@@ -31,11 +36,13 @@ struct BoundaryRecord {
 };
 
 /// One record per complete boundary leaf of a sweep with witnesses (in cell order); the
-/// first two samples of different classes, in sample order.
+/// first two samples of different classes, in sample order; without them, Onset when
+/// the leaf reaches the onset of internal motion.
 std::vector<BoundaryRecord> certify_boundaries(const RunRecord& run);
 
 struct BoundaryTally {
   std::size_t leaves = 0, certified = 0, unexplained = 0, pending = 0;
+  std::size_t onset = 0;  // of the certified, those by the onset (BoundaryVerdict::Onset)
 };
 BoundaryTally tally_boundaries(const std::vector<BoundaryRecord>& records);
 

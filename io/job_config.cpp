@@ -53,7 +53,8 @@ std::string home_of(const std::string& key) {
   if (parameter_index(key) >= 0) return "manipulator";
   if (listed(kSearchKeys, key)) return "search";
   if (listed(kOutputKeys, key)) return "output";
-  if (key == "refine_depth" || key == "verify" || key == "witnesses" || key == "give_up" || key == "cell_budget")
+  if (key == "refine_depth" || key == "verify" || key == "witnesses" || key == "give_up" || key == "cell_budget" ||
+      key == "leaf_precision")
     return "sweep";
   return "";
 }
@@ -155,6 +156,10 @@ void read_sweep(JobConfig& c, const ConfigSite& at, const std::string& v) {
     c.sweep.cell_budget = static_cast<std::uint64_t>(read_integer(at, v, 0));
     return;
   }
+  if (at.key == "leaf_precision") {
+    c.sweep.leaf_precision = read_positive(at, v);
+    return;
+  }
   if (at.key == "witnesses") {
     c.witnesses = read_integer(at, v, 0);
     if (c.witnesses > kMaxVerify)
@@ -210,6 +215,13 @@ void check_together(const JobConfig& c, const std::string& path, const std::map<
   }
   too_coarse("search.cusp_precision", c.search.cusp_precision, joint, "the joint box");
   too_coarse("search.node_precision", c.search.node_precision, joint, "the joint box");
+  if (c.sweep.leaf_precision > c.search.cusp_precision) {
+    const auto [l, k] = line("sweep.leaf_precision", "sweep.leaf_precision");
+    char buf[160];
+    std::snprintf(buf, sizeof buf, "%.6g is coarser than search.cusp_precision (%.6g): the last depth's cells are searched finer, not coarser",
+                  c.sweep.leaf_precision, c.search.cusp_precision);
+    throw ConfigError(path, l, k, buf);
+  }
   if (c.search.band_width > 0.0) too_coarse("search.band_width", c.search.band_width, w3, "the theta3 range");
   if (c.singular_set_precision > 0.0)
     too_coarse("search.singular_set_precision", c.singular_set_precision, kTwoPi, "the torus (2*pi)");

@@ -39,8 +39,9 @@ struct UnitOrder {
   Unit unit;
   Parameters params;                // the cell's parameter box
   CellRole role = CellRole::Sweep;  // a verification design is searched with its own settings
+  int depth = 0;                    // the cell's refinement depth (leaf_precision at the last)
   template <class Ar>
-  void serialize(Ar& ar, unsigned) { ar & unit & params & role; }
+  void serialize(Ar& ar, unsigned) { ar & unit & params & role & depth; }
 };
 
 /// A batch: the worker runs the units in order.

@@ -30,11 +30,11 @@ constexpr double kHoldSeconds = 1.0;
 class AnalysisCache {
  public:
   explicit AnalysisCache(const JobConfig& c) : config_(c) {}
-  const CaseAnalysis& get(int cell, const Parameters& p, CellRole role) {
+  const CaseAnalysis& get(int cell, const Parameters& p, CellRole role, int depth) {
     auto it = cache_.find(cell);
     if (it != cache_.end()) return *it->second;
     if (cache_.size() >= 8) cache_.erase(cache_.begin());
-    return *(cache_[cell] = std::make_unique<CaseAnalysis>(p, cell_settings(config_, role)));
+    return *(cache_[cell] = std::make_unique<CaseAnalysis>(p, cell_settings(config_, role, depth)));
   }
 
  private:
@@ -149,7 +149,7 @@ class WorkerRank {
     if (synthetic_.enabled) return run_synthetic(order);
     protocol::Outcome o;
     o.kind = order.unit.kind;
-    const CaseAnalysis& a = cache_.get(order.unit.cell, order.params, order.role);
+    const CaseAnalysis& a = cache_.get(order.unit.cell, order.params, order.role, order.depth);
     last_progress_ = steady_seconds();
     if (order.unit.kind == Unit::Kind::Item) {
       ItemRun run(a, order.unit.item, config_.item_budget);

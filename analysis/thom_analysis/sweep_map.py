@@ -16,7 +16,7 @@ from . import notation
 from .h5file import BOUNDARY, PROVED, REFINED, UNDECIDED
 from .tables import Table
 
-CERTIFIED = "certified"  # a boundary leaf with two proved designs of different classes
+CERTIFIED = "certified"  # a boundary leaf with two proved designs of different classes, or the onset
 GIDS = {PROVED: "sweep-cells-proved", BOUNDARY: "sweep-cells-boundary", CERTIFIED: "sweep-cells-certified",
         UNDECIDED: "sweep-cells-undecided", "internal_motion": "sweep-internal-motion"}
 HATCH = {CERTIFIED: "////", BOUNDARY: "..", UNDECIDED: "xx"}
@@ -27,7 +27,7 @@ STATUS_NAME = {PROVED: "proved", CERTIFIED: "certified boundary", BOUNDARY: "bou
 def kind_of(sweep, c):
     """PROVED, CERTIFIED, BOUNDARY (unexplained or without witnesses) or UNDECIDED."""
     status = int(sweep.status[c])
-    if status == BOUNDARY and int(sweep.boundary[c]) == 0:
+    if status == BOUNDARY and int(sweep.boundary[c]) in (0, 4):  # two designs, or the onset
         return CERTIFIED
     return status
 

@@ -90,7 +90,7 @@ void JobState::add_cell(const Parameters& p, std::int32_t parent, std::int32_t d
 
 CaseAnalysis& JobState::analysis(int cell) {
   Cell& c = cells_.at(cell);
-  if (!c.analysis) c.analysis = std::make_unique<CaseAnalysis>(c.state.params, cell_settings(config_, c.state.role));
+  if (!c.analysis) c.analysis = std::make_unique<CaseAnalysis>(c.state.params, cell_settings(config_, c.state.role, c.state.depth));
   return *c.analysis;
 }
 
@@ -242,7 +242,7 @@ void JobState::complete_cell(CellOutcome o) {
 
 bool JobState::gives_up(int cell) const {
   const CellState& s = cells_[cell].state;
-  return s.collected.given_up(cell_settings(config_, s.role));
+  return s.collected.given_up(cell_settings(config_, s.role, s.depth));
 }
 
 void JobState::drop_queued(int cell) {

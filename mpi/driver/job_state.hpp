@@ -35,6 +35,7 @@ class JobState {
   const JobConfig& config() const { return config_; }
   const Parameters& cell_params(int cell) const { return cells_.at(cell).state.params; }
   CellRole cell_role(int cell) const { return cells_.at(cell).state.role; }
+  int cell_depth(int cell) const { return cells_.at(cell).state.depth; }
   /// Boxes a unit may process before it is cut ([search] item_budget; 0: no budget).
   std::uint64_t item_budget() const { return config_.item_budget; }
 

@@ -142,7 +142,9 @@ void print_boundaries(std::ostream& out, const RunRecord& run) {
   if (records.empty()) return;
   const BoundaryTally t = tally_boundaries(records);
   out << "boundaries: " << t.leaves << " leaves with witnesses: " << t.certified
-      << " certified (two designs inside proved with different counts), " << t.unexplained << " unexplained";
+      << " certified (two designs inside proved with different counts";
+  if (t.onset > 0) out << ", or, " << t.onset << " of them, the onset of internal motion inside";
+  out << "), " << t.unexplained << " unexplained";
   if (t.pending > 0) out << ", " << t.pending << " not finished";
   out << "\n";
 }

@@ -99,7 +99,7 @@ std::vector<Parameters> witness_designs(const Parameters& cell, const SweepSpec&
   return designs;
 }
 
-SearchSettings cell_settings(const JobConfig& config, CellRole role) {
+SearchSettings cell_settings(const JobConfig& config, CellRole role, int depth) {
   SearchSettings s = config.search;
   // A sweep cell, or a single box of wide parameters (tolerances), that may straddle the
   // onset of internal motion holds robots of two classes: no count holds for all of them,
@@ -109,10 +109,10 @@ SearchSettings cell_settings(const JobConfig& config, CellRole role) {
   const bool sweep_cell = role == CellRole::Sweep && config.sweep.active();
   s.give_up_unproved = sweep_cell && config.sweep.give_up;
   s.give_up_after_boxes = sweep_cell ? config.sweep.cell_budget : 0;
-  if (role != CellRole::Sweep) {
-    s.band_width = config.search.band();
-    s.cusp_precision = std::min(config.search.cusp_precision, kVerifyCuspPrecision);
-  }
+  s.band_width = config.search.band();
+  if (role != CellRole::Sweep) s.cusp_precision = std::min(config.search.cusp_precision, kVerifyCuspPrecision);
+  if (sweep_cell && depth >= config.sweep.refine_depth && config.sweep.leaf_precision > 0.0)
+    s.cusp_precision = config.sweep.leaf_precision;
   return s;
 }
 

@@ -31,12 +31,13 @@ std::vector<Parameters> verification_designs(const Parameters& cell, const Sweep
 std::vector<Parameters> witness_designs(const Parameters& cell, const SweepSpec& spec, int n);
 inline constexpr double kWitnessMargin = 0.05;
 
-/// The settings a cell of `role` is searched with: the job's; for a verification design
-/// or a witness
-/// the same with cusp_precision at most kVerifyCuspPrecision (a coarse cell precision is
-/// for the parameter proofs; a point search that coarse may leave boxes undecided) and
-/// the job's band width kept.
-SearchSettings cell_settings(const JobConfig& config, CellRole role);
+/// The settings a cell of `role` at refinement `depth` is searched with: the job's; for a
+/// verification design or a witness the same with cusp_precision at most
+/// kVerifyCuspPrecision (a coarse cell precision is for the parameter proofs; a point
+/// search that coarse may leave boxes undecided); for a sweep cell at refine_depth the
+/// cusp precision is [sweep] leaf_precision, if set (such a cell is never refined: its
+/// continuation may cut finer instead). The job's band width is kept.
+SearchSettings cell_settings(const JobConfig& config, CellRole role, int depth);
 inline constexpr double kVerifyCuspPrecision = 1e-4;
 /// The precision of the singular-set covering written for a cell of `role` (0: none;
 /// verification designs have none).

@@ -39,6 +39,11 @@ bool crosses_for_every_robot(const AxisOffset& p, const Interval& line) {
 
 }  // namespace
 
+bool reaches_the_onset(const Parameters& p) {
+  const auto zero = [](const Interval& x) { return lo(x) == 0.0 && hi(x) == 0.0; };
+  return zero(p.r3) && zero(p.beta3) && !(hi(p.d3) < lo(p.d4)) && !(hi(p.d4) < lo(p.d3));
+}
+
 InternalMotion find_internal_motion(const KinematicMap& map, const Interval& theta3,
                                     double band_width, bool set_aside_unproved) {
   UpwardRounding up;

@@ -38,6 +38,13 @@ struct InternalMotion {
   bool may_straddle() const { return !lines.empty() && !everywhere(); }
 };
 
+/// Some robot of the box is at the onset of internal motion, exactly: r3 = β3 = 0 (so
+/// p_y ≡ 0) and d3 = d4, where p_x = d4·(1 + cos θ3) only touches zero — the two lines
+/// θ3 = ±arccos(−d3/d4) of d4 > d3 merge into one double line at θ3 = π, and robots with
+/// d4 < d3 have none. A box that holds such a robot and others holds robots with 0, 1
+/// and 2 lines, or 1 and 2: no class holds for all of it (src/DESIGN.md §Internal motion).
+bool reaches_the_onset(const Parameters& p);
+
 /// Lines with θ3 in `theta3`. When det Df factors, each band is its line; otherwise it
 /// is the line widened to at least `band_width`, and set aside. With
 /// `set_aside_unproved` a factoring manipulator with a line not proved (`proved`) has

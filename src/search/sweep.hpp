@@ -21,6 +21,9 @@ struct SweepSpec {
   int refine_depth = 0;  // adaptive refinement of cells whose counts are not proved
   bool give_up = true;   // a cell's search stops at its first undecided box
   std::uint64_t cell_budget = 0;  // > 0: a cell whose searches need more boxes gives up
+  // > 0: the cusp precision of the cells at refine_depth, which are never refined: their
+  // continuation may cut boxes finer before it gives up (src/DESIGN.md §Continuation).
+  double leaf_precision = 0.0;
   bool active() const { return !axes.empty(); }
 };
 

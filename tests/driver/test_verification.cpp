@@ -185,8 +185,8 @@ TEST(WitnessDesigns, NoneOnTheDiagonalOfASquareLeaf) {
 
 TEST(VerificationDesigns, SettingsOfAVerificationCell) {
   const JobConfig c = sweep_config(2);
-  const SearchSettings sweep = cell_settings(c, CellRole::Sweep);
-  const SearchSettings verify = cell_settings(c, CellRole::Verification);
+  const SearchSettings sweep = cell_settings(c, CellRole::Sweep, 0);
+  const SearchSettings verify = cell_settings(c, CellRole::Verification, 0);
   EXPECT_EQ(sweep.cusp_precision, 1e-2);
   EXPECT_EQ(verify.cusp_precision, 1e-4);
   EXPECT_EQ(verify.band(), sweep.band());  // the job's band width kept
@@ -194,7 +194,19 @@ TEST(VerificationDesigns, SettingsOfAVerificationCell) {
   std::string text = kSweep;
   text.replace(text.find("cusp_precision = 1e-2"), 21, "cusp_precision = 1e-5");
   const JobConfig fine = parse_config("v.cfg", text + "verify = 1\n");
-  EXPECT_EQ(cell_settings(fine, CellRole::Verification).cusp_precision, 1e-5);
+  EXPECT_EQ(cell_settings(fine, CellRole::Verification, 0).cusp_precision, 1e-5);
+}
+
+// [sweep] leaf_precision: only the sweep cells at refine_depth are searched finer.
+TEST(VerificationDesigns, SettingsOfALeafCell) {
+  const JobConfig c = parse_config("v.cfg", std::string(kSweep) + "refine_depth = 2\nleaf_precision = 1e-3\n");
+  EXPECT_EQ(cell_settings(c, CellRole::Sweep, 0).cusp_precision, 1e-2);
+  EXPECT_EQ(cell_settings(c, CellRole::Sweep, 1).cusp_precision, 1e-2);
+  EXPECT_EQ(cell_settings(c, CellRole::Sweep, 2).cusp_precision, 1e-3);
+  EXPECT_EQ(cell_settings(c, CellRole::Sweep, 2).band(), cell_settings(c, CellRole::Sweep, 0).band());
+  EXPECT_EQ(cell_settings(c, CellRole::Witness, 2).cusp_precision, 1e-4);
+  const JobConfig plain = sweep_config(2);
+  EXPECT_EQ(cell_settings(plain, CellRole::Sweep, plain.sweep.refine_depth).cusp_precision, 1e-2);
 }
 
 // ---- JobState

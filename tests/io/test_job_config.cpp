@@ -323,6 +323,20 @@ TEST(JobConfigError, BadCellBudget) {
   expect_error(kManipulator + "[search]\ncell_budget = 2\n", 7, "cell_budget", "it belongs in [sweep]");
 }
 
+TEST(JobConfig, LeafPrecision) {
+  EXPECT_EQ(parse(kManipulator).sweep.leaf_precision, 0.0);  // the cusp precision at every depth
+  EXPECT_EQ(parse(kManipulator + "[search]\ncusp_precision = 1e-3\n[sweep]\nleaf_precision = 2.5e-4\n").sweep.leaf_precision,
+            2.5e-4);
+}
+
+TEST(JobConfigError, BadLeafPrecision) {
+  expect_error(kManipulator + "[sweep]\nleaf_precision = 0\n", 7, "leaf_precision", "must be positive");
+  expect_error(kManipulator + "[sweep]\nleaf_precision = x\n", 7, "leaf_precision", "bad number");
+  // Coarser than the cusp precision (default 1e-4): the line of the key is named.
+  expect_error(kManipulator + "[sweep]\nleaf_precision = 1e-3\n", 7, "leaf_precision", "coarser than search.cusp_precision");
+  expect_error(kManipulator + "[search]\nleaf_precision = 1e-5\n", 7, "leaf_precision", "it belongs in [sweep]");
+}
+
 TEST(JobConfig, Floor) {
   EXPECT_EQ(parse(kManipulator).search.floor, 1e-12);
   EXPECT_EQ(parse(kManipulator + "[search]\nfloor = 1e-9\n").search.floor, 1e-9);

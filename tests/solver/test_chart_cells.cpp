@@ -10,7 +10,8 @@
 //    each witness (counts and internal motion), so the two designs really differ.
 // 3. A single tolerance box across the onset of internal motion holds two classes: it
 //    is not searched, and says so; one where every robot has the lines is searched.
-// 4. Cells of the whole classification, r2 wide too: (d3, d4, r2) are all coordinates of
+// 4. A leaf next to a class change, proved at [sweep] leaf_precision.
+// 5. Cells of the whole classification, r2 wide too: (d3, d4, r2) are all coordinates of
 //    the continuation boxes (src/search/swept.hpp); the oracle must find the counts at
 //    the cell's 8 corners and at random designs inside it.
 #include <gtest/gtest.h>
@@ -24,6 +25,7 @@
 #include "census.hpp"
 #include "drive.hpp"
 #include "io/boundary_witness.hpp"
+#include "search/internal_motion.hpp"
 #include "search/swept.hpp"
 #include "thom_oracle.hpp"
 
@@ -119,18 +121,37 @@ INSTANTIATE_TEST_SUITE_P(ChartR2Half, ChartCell, ::testing::ValuesIn(kCells),
 
 // Around the onset of internal motion (d3 = d4) and the cusp-count changes near it, cusps
 // only: every leaf is a boundary; those certified must be so for the oracle too, and every
-// leaf the onset crosses is certified (witnesses at its corners).
+// leaf the onset crosses is certified (witnesses at its corners). A leaf that only
+// touches the onset, at a corner, is certified by it (BoundaryVerdict::Onset): the oracle
+// finds one (double) line at that corner and 0 or 2 at a witness.
 TEST(BoundaryLeaves, CertifiedBoundariesHaveTwoDesignsThatTheOracleSeparates) {
   const thom::JobConfig c = thom::parse_config("onset.cfg", sweep_text("[0.4, 0.6] / 2", "[0.4, 0.6] / 2", false, 1, 4));
   const thom::RunRecord run = thom::drive::finished(c);
   const std::vector<thom::BoundaryRecord> leaves = thom::certify_boundaries(run);
   ASSERT_FALSE(leaves.empty());
-  std::size_t certified = 0, straddling = 0;
+  std::size_t certified = 0, straddling = 0, onset = 0;
   for (const thom::BoundaryRecord& b : leaves) {
     EXPECT_EQ(run.cells[b.cell].status, thom::CellStatus::Boundary);
     EXPECT_EQ(b.drawn, 4);
     // A leaf the onset crosses has witnesses on both of its sides (two corners of four).
     const thom::Parameters& p = run.cells[b.cell].params;
+    const bool meets = !(thom::hi(p.d3) < thom::lo(p.d4)) && !(thom::hi(p.d4) < thom::lo(p.d3));
+    EXPECT_EQ(thom::reaches_the_onset(p), meets) << "cell " << b.cell;
+    if (meets) {
+      EXPECT_NE(b.verdict, thom::BoundaryVerdict::SameClass) << "cell " << b.cell << " meets d4 = d3";
+    }
+    if (b.verdict == thom::BoundaryVerdict::Onset) {
+      ++onset;
+      const double at = std::max(thom::lo(p.d3), thom::lo(p.d4));  // d3 = d4 = at: a robot of the leaf
+      ASSERT_TRUE(thom::contains(p.d3, at) && thom::contains(p.d4, at));
+      EXPECT_EQ(reference::take_census(design(at, at), torus_census()).internal_motion.size(), 1u);
+      bool other = false;
+      for (const thom::VerifyRecord& w : run.verified)
+        if (w.role == thom::CellRole::Witness && w.cell == b.cell)
+          other = other || reference::take_census(design(thom::lo(w.design.d3), thom::lo(w.design.d4)), torus_census())
+                                   .internal_motion.size() != 1u;
+      EXPECT_TRUE(other) << "cell " << b.cell << ": no witness with 0 or 2 lines";
+    }
     if (thom::lo(p.d4) < thom::hi(p.d3) && thom::lo(p.d3) < thom::hi(p.d4)) {
       EXPECT_TRUE(run.cells[b.cell].internal_motion.may_straddle());
       ++straddling;
@@ -157,8 +178,9 @@ TEST(BoundaryLeaves, CertifiedBoundariesHaveTwoDesignsThatTheOracleSeparates) {
   }
   EXPECT_GT(certified, 0u);
   EXPECT_GT(straddling, 0u);
-  std::cout << leaves.size() << " boundary leaves, " << certified << " certified, " << straddling
-            << " straddling the onset" << std::endl;
+  EXPECT_GT(onset, 0u);
+  std::cout << leaves.size() << " boundary leaves, " << certified << " certified by witnesses, " << straddling
+            << " straddling the onset, " << onset << " certified by it" << std::endl;
 }
 
 // d3 = d4 = [1.29, 1.31]: robots with d4 > d3 have the lines θ3 = ±arccos(−d3/d4), those
@@ -212,6 +234,28 @@ TEST(CellBudget, ACellNeedingMoreBoxesIsGivenUpAndOneWithinItIsProved) {
   ASSERT_EQ(s.status, thom::CellStatus::Proved);
   EXPECT_EQ(s.report.cusp_stats.boxes + s.report.node_stats.boxes, boxes);
   expect_the_oracles_counts(s, "within", 2);
+}
+
+// A leaf of the chart's last depth right of the change of cusps at d3 ≈ 1.19 (4 → 2,
+// where {σ = 0} touches an internal-motion line at θ2 = π): it holds no change, but at
+// the cusp precision 1e-3 its continuation gives up; [sweep] leaf_precision 2.5e-4
+// proves it (src/DESIGN.md §Continuation). The oracle finds the cell's counts inside
+// and the other cusp count just across the change.
+TEST(LeafPrecision, ALeafNextToAClassChangeIsProvedAtTheLeafPrecision) {
+  const std::string text =
+      sweep_text("[1.1975, 1.22125] / 1", "[3.335, 3.35875] / 1", true, 0, 0, "1e-3");
+  const thom::RunRecord coarse = thom::drive::finished(thom::parse_config("coarse.cfg", text));
+  EXPECT_EQ(coarse.cells[0].status, thom::CellStatus::Boundary);
+  EXPECT_TRUE(coarse.cells[0].report.given_up);
+
+  const thom::RunRecord fine = thom::drive::finished(thom::parse_config("fine.cfg", text + "leaf_precision = 2.5e-4\n"));
+  const thom::CellState& s = fine.cells[0];
+  ASSERT_EQ(s.status, thom::CellStatus::Proved);
+  EXPECT_TRUE(s.internal_motion.everywhere());
+  expect_the_oracles_counts(s, "leaf_precision", 4);
+  const reference::Census across = reference::take_census(design(1.18, 3.347), torus_census());
+  ASSERT_EQ(across.unresolved_cusp_candidates, 0);
+  EXPECT_NE(across.cusps.size(), s.report.cusps.size()) << "no class change next to the leaf";
 }
 
 // A cell 0.2 × 0.2 × 0.1 of the classification (4 cusps and 2 nodes for every robot of
