@@ -6,7 +6,7 @@
 //
 // With [sweep] verify = N, every sweep cell finished Proved gets N verification cells:
 // point designs drawn inside it (verification.hpp), queued and checkpointed like any
-// cell, searched with cell_settings(config, Verification). A finished verification cell
+// cell, searched with cell_settings(config, Verification, depth). A finished verification cell
 // becomes a VerifyRecord; it never counts as a sweep cell.
 #pragma once
 
