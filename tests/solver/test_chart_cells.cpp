@@ -258,6 +258,20 @@ TEST(LeafPrecision, ALeafNextToAClassChangeIsProvedAtTheLeafPrecision) {
   EXPECT_NE(across.cusps.size(), s.report.cusps.size()) << "no class change next to the leaf";
 }
 
+// A cell proved at the cusp precision takes the same boxes at a finer leaf precision: the
+// precision only decides when an unsettled box is reported (the README's cost claim).
+TEST(LeafPrecision, ACellProvedAtTheCuspPrecisionTakesTheSameBoxesAtAFinerOne) {
+  const std::string text = sweep_text("[2.0, 2.1] / 1", "[1.0, 1.1] / 1", true, 0, 0);
+  const thom::RunRecord plain = thom::drive::finished(thom::parse_config("plain.cfg", text));
+  const thom::RunRecord fine = thom::drive::finished(thom::parse_config("fine.cfg", text + "leaf_precision = 1e-3\n"));
+  ASSERT_EQ(plain.cells[0].status, thom::CellStatus::Proved);
+  ASSERT_EQ(fine.cells[0].status, thom::CellStatus::Proved);
+  EXPECT_EQ(fine.cells[0].report.cusp_stats.boxes, plain.cells[0].report.cusp_stats.boxes);
+  EXPECT_EQ(fine.cells[0].report.node_stats.boxes, plain.cells[0].report.node_stats.boxes);
+  EXPECT_EQ(fine.cells[0].report.cusps.size(), plain.cells[0].report.cusps.size());
+  EXPECT_EQ(fine.cells[0].report.nodes.size(), plain.cells[0].report.nodes.size());
+}
+
 // A cell 0.2 × 0.2 × 0.1 of the classification (4 cusps and 2 nodes for every robot of
 // it): r2 was an interval coefficient of the continuation boxes, never narrowed by
 // sub-box systems, and the cell gave up; with r2 a coordinate too it is proved.
