@@ -1,31 +1,28 @@
 #include "search/sub_cell.hpp"
 
-#include <set>
+#include <algorithm>
 
 namespace thom {
 namespace {
-// Every SubCellSystems of the process and the sub-boxes they keep together (no threads
-// share them: each rank is one process, one thread).
-std::set<SubCellSystems*>& instances() {
-  static std::set<SubCellSystems*> all;
-  return all;
+using Use = std::list<std::pair<SubCellSystems*, std::array<double, 2 * kSwept>>>;
+// The sub-boxes of every SubCellSystems of the process, most recently used first (no
+// threads share them: each rank is one process, one thread).
+Use& use_order() {
+  static Use order;
+  return order;
 }
-std::size_t process_kept = 0;
+std::size_t built_so_far = 0;
 }  // namespace
 
+std::size_t SubCellSystems::kept_at_most = 8192;
+std::size_t SubCellSystems::kept() { return use_order().size(); }
+std::size_t SubCellSystems::built() { return built_so_far; }
+
 SubCellSystems::SubCellSystems(const CaseSystems& cell, const JointDomain& domain, const Swept& swept)
-    : cell_(cell), domain_(domain), swept_(swept) {
-  instances().insert(this);
-}
+    : cell_(cell), domain_(domain), swept_(swept) {}
 
 SubCellSystems::~SubCellSystems() {
-  drop();
-  instances().erase(this);
-}
-
-void SubCellSystems::drop() {
-  process_kept -= kept_.size();
-  kept_.clear();
+  for (auto& entry : kept_) use_order().erase(entry.second.use);
 }
 
 CellSystems SubCellSystems::at(const Parameters& p) {
@@ -34,18 +31,24 @@ CellSystems SubCellSystems::at(const Parameters& p) {
   for (int q : swept_)
     if (q >= 0 && width(whole[q]) > 0.0) share *= width(p[q]) / width(whole[q]);
   if (share > kOwnSystems) return CellSystems{cell_.cusp, cell_.ball, cell_.readings, cell_.cover, domain_};
-  std::array<double, 2 * kSwept> key{};  // the sub-box: its swept parameters' bounds
+  Key key{};
   for (int k = 0; k < kSwept; ++k)
     if (swept_[k] >= 0) key[2 * k] = lo(p[swept_[k]]), key[2 * k + 1] = hi(p[swept_[k]]);
+  Use& order = use_order();
   auto it = kept_.find(key);
-  if (it == kept_.end()) {
-    if (kept_.size() >= kKept) drop();
-    if (process_kept >= kProcessKept)
-      for (SubCellSystems* s : instances()) s->drop();
-    it = kept_.emplace(key, std::make_unique<ParameterSystems>(p)).first;
-    ++process_kept;
+  if (it != kept_.end()) {
+    order.splice(order.begin(), order, it->second.use);
+  } else {
+    order.emplace_front(this, key);
+    it = kept_.emplace(key, Kept{std::make_unique<ParameterSystems>(p), order.begin()}).first;
+    ++built_so_far;
+    while (order.size() > std::max<std::size_t>(kept_at_most, 1)) {  // never the one just built: it is first
+      const auto [owner, old] = order.back();
+      order.pop_back();
+      owner->kept_.erase(old);
+    }
   }
-  const ParameterSystems& s = *it->second;
+  const ParameterSystems& s = *it->second.systems;
   return CellSystems{s.cusp, s.ball, s.readings, cell_.cover, domain_};
 }
 

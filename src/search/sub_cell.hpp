@@ -8,11 +8,12 @@
 // built over the sub-box itself have a remainder of the sub-box's width squared. They
 // are built once a sub-box is at most half the cell (area of the swept parameters) and
 // kept for the boxes that share it (bisection makes the sub-boxes dyadic, so few are
-// distinct). Which systems a box reads
+// distinct), the least recently used dropped first. Which systems a box reads
 // depends on the box alone, so results do not depend on the cache.
 #pragma once
 
 #include <array>
+#include <list>
 #include <map>
 #include <memory>
 
@@ -45,21 +46,25 @@ class SubCellSystems {
   SubCellSystems& operator=(const SubCellSystems&) = delete;
   /// A sub-box at most this share of the cell gets systems of its own.
   static constexpr double kOwnSystems = 0.5;
-  /// Sub-boxes kept at most (then all are dropped: a cache, results do not change).
-  /// With three swept parameters 512 thrashed: a cell 0.2 × 0.2 × 0.1 took 32 s with
-  /// 512, 18 s with 2048 (and no less with 16384); about 70 KB each.
-  static constexpr std::size_t kKept = 2048;
-  /// Sub-boxes kept by all the cells of a process together at most (then every cell's
-  /// are dropped): a process holds the analyses of many open cells (a sweep's master
-  /// all of them), which filled would hold kKept each.
-  static constexpr std::size_t kProcessKept = 4096;
+  /// Sub-boxes kept by all the cells of a process together at most (about 90 KB each);
+  /// past it the least recently used is dropped (a cache: results do not change). A
+  /// cell 0.19 wide of the chart reads about 6,500 distinct sub-boxes (src/DESIGN.md
+  /// §Continuation).
+  static std::size_t kept_at_most;
+  /// Sub-boxes kept now, and built so far, by the whole process.
+  static std::size_t kept();
+  static std::size_t built();
 
  private:
+  using Key = std::array<double, 2 * kSwept>;  // a sub-box: its swept parameters' bounds
+  struct Kept {
+    std::unique_ptr<ParameterSystems> systems;
+    std::list<std::pair<SubCellSystems*, Key>>::iterator use;  // its place in the use order
+  };
   const CaseSystems& cell_;
   const JointDomain& domain_;
   const Swept swept_;
-  std::map<std::array<double, 2 * kSwept>, std::unique_ptr<ParameterSystems>> kept_;
-  void drop();
+  std::map<Key, Kept> kept_;
 };
 
 }  // namespace thom

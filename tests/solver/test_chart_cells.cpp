@@ -26,6 +26,7 @@
 #include "drive.hpp"
 #include "io/boundary_witness.hpp"
 #include "search/internal_motion.hpp"
+#include "search/sub_cell.hpp"
 #include "search/swept.hpp"
 #include "thom_oracle.hpp"
 
@@ -258,18 +259,36 @@ TEST(LeafPrecision, ALeafNextToAClassChangeIsProvedAtTheLeafPrecision) {
   EXPECT_NE(across.cusps.size(), s.report.cusps.size()) << "no class change next to the leaf";
 }
 
+// Both one-cell runs proved, with the same cusp and node boxes and counts.
+void expect_proved_with_the_same_boxes(const thom::RunRecord& a, const thom::RunRecord& b) {
+  ASSERT_EQ(a.cells[0].status, thom::CellStatus::Proved);
+  ASSERT_EQ(b.cells[0].status, thom::CellStatus::Proved);
+  EXPECT_EQ(a.cells[0].report.cusp_stats.boxes, b.cells[0].report.cusp_stats.boxes);
+  EXPECT_EQ(a.cells[0].report.node_stats.boxes, b.cells[0].report.node_stats.boxes);
+  EXPECT_EQ(a.cells[0].report.cusps.size(), b.cells[0].report.cusps.size());
+  EXPECT_EQ(a.cells[0].report.nodes.size(), b.cells[0].report.nodes.size());
+}
+
 // A cell proved at the cusp precision takes the same boxes at a finer leaf precision: the
 // precision only decides when an unsettled box is reported (the README's cost claim).
 TEST(LeafPrecision, ACellProvedAtTheCuspPrecisionTakesTheSameBoxesAtAFinerOne) {
   const std::string text = sweep_text("[2.0, 2.1] / 1", "[1.0, 1.1] / 1", true, 0, 0);
   const thom::RunRecord plain = thom::drive::finished(thom::parse_config("plain.cfg", text));
   const thom::RunRecord fine = thom::drive::finished(thom::parse_config("fine.cfg", text + "leaf_precision = 1e-3\n"));
-  ASSERT_EQ(plain.cells[0].status, thom::CellStatus::Proved);
-  ASSERT_EQ(fine.cells[0].status, thom::CellStatus::Proved);
-  EXPECT_EQ(fine.cells[0].report.cusp_stats.boxes, plain.cells[0].report.cusp_stats.boxes);
-  EXPECT_EQ(fine.cells[0].report.node_stats.boxes, plain.cells[0].report.node_stats.boxes);
-  EXPECT_EQ(fine.cells[0].report.cusps.size(), plain.cells[0].report.cusps.size());
-  EXPECT_EQ(fine.cells[0].report.nodes.size(), plain.cells[0].report.nodes.size());
+  expect_proved_with_the_same_boxes(fine, plain);
+}
+
+// The cache of sub-box systems (src/search/sub_cell.hpp) changes no result: with room
+// for 4 sub-boxes (each rebuilt many times over) a cell takes the same boxes and counts.
+TEST(SubCellSystems, ACellTakesTheSameBoxesWithATinyCache) {
+  const std::string text = sweep_text("[2.0, 2.1] / 1", "[1.0, 1.1] / 1", true, 0, 0);
+  const thom::RunRecord plain = thom::drive::finished(thom::parse_config("plain.cfg", text));
+  const std::size_t kept = thom::SubCellSystems::kept_at_most, built = thom::SubCellSystems::built();
+  thom::SubCellSystems::kept_at_most = 4;
+  const thom::RunRecord tiny = thom::drive::finished(thom::parse_config("tiny.cfg", text));
+  thom::SubCellSystems::kept_at_most = kept;
+  EXPECT_GT(thom::SubCellSystems::built() - built, 100u) << "the sub-boxes were rebuilt";
+  expect_proved_with_the_same_boxes(tiny, plain);
 }
 
 // A cell 0.2 × 0.2 × 0.1 of the classification (4 cusps and 2 nodes for every robot of
