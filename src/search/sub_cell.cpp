@@ -4,15 +4,13 @@
 
 namespace thom {
 namespace {
-using Use = std::list<std::pair<SubCellSystems*, std::array<double, 2 * kSwept>>>;
-// The sub-boxes of every SubCellSystems of the process, most recently used first (no
-// threads share them: each rank is one process, one thread).
-Use& use_order() {
-  static Use order;
-  return order;
-}
 std::size_t built_so_far = 0;
 }  // namespace
+
+SubCellSystems::UseOrder& SubCellSystems::use_order() {
+  static UseOrder order;
+  return order;
+}
 
 std::size_t SubCellSystems::kept_at_most = 8192;
 std::size_t SubCellSystems::kept() { return use_order().size(); }
@@ -34,7 +32,7 @@ CellSystems SubCellSystems::at(const Parameters& p) {
   Key key{};
   for (int k = 0; k < kSwept; ++k)
     if (swept_[k] >= 0) key[2 * k] = lo(p[swept_[k]]), key[2 * k + 1] = hi(p[swept_[k]]);
-  Use& order = use_order();
+  UseOrder& order = use_order();
   auto it = kept_.find(key);
   if (it != kept_.end()) {
     order.splice(order.begin(), order, it->second.use);

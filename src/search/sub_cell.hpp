@@ -57,9 +57,13 @@ class SubCellSystems {
 
  private:
   using Key = std::array<double, 2 * kSwept>;  // a sub-box: its swept parameters' bounds
+  using UseOrder = std::list<std::pair<SubCellSystems*, Key>>;
+  /// The sub-boxes of every SubCellSystems of the process, most recently used first (no
+  /// threads share them: each rank is one process, one thread).
+  static UseOrder& use_order();
   struct Kept {
     std::unique_ptr<ParameterSystems> systems;
-    std::list<std::pair<SubCellSystems*, Key>>::iterator use;  // its place in the use order
+    UseOrder::iterator use;  // its place in the use order
   };
   const CaseSystems& cell_;
   const JointDomain& domain_;
