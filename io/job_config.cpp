@@ -24,9 +24,9 @@ namespace thom {
 namespace {
 
 constexpr std::array<const char*, 4> kSections = {"manipulator", "search", "output", "sweep"};
-constexpr std::array<const char*, 11> kSearchKeys = {
+constexpr std::array<const char*, 12> kSearchKeys = {
     "theta2", "theta3", "cusp_precision", "node_precision", "floor", "band_width",
-    "newton", "cusps", "nodes", "singular_set_precision", "item_budget"};
+    "newton", "cusps", "nodes", "singular_set_precision", "item_budget", "mirror"};
 constexpr std::array<const char*, 3> kOutputKeys = {"file", "flush_seconds", "checkpoint_seconds"};
 constexpr int kRequired = 4;  // d2, d3, d4, r2 (the first four of Parameters::kNames)
 constexpr int kMaxRefineDepth = 20;
@@ -97,6 +97,7 @@ void read_search(JobConfig& c, const ConfigSite& at, const std::string& v) {
   else if (k == "newton") s.newton = read_newton(at, v);
   else if (k == "cusps") s.search_cusps = read_yes_no(at, v);
   else if (k == "nodes") s.search_nodes = read_yes_no(at, v);
+  else if (k == "mirror") s.mirror = read_yes_no(at, v);
   else if (k == "singular_set_precision") c.singular_set_precision = read_positive(at, v);
   else if (k == "item_budget") c.item_budget = static_cast<std::uint64_t>(read_integer(at, v, 0));
   else unknown_key(at, "search");

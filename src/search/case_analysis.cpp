@@ -5,6 +5,7 @@
 #include <limits>
 #include <stdexcept>
 
+#include "model/mirror.hpp"
 #include "search/ball_domain.hpp"
 #include "search/branch_and_bound.hpp"
 #include "search/cusp_continuation.hpp"
@@ -58,6 +59,7 @@ CaseAnalysis::CaseAnalysis(const Parameters& params, const SearchSettings& setti
     return;
   swept_ = wide;
   if (!swept_) return;
+  mirrored_ = settings.mirror && has_theta2_mirror(params) && lo(settings.theta2) == -hi(settings.theta2);
   Parameters centre = params;  // every wide parameter at its midpoint, swept or not
   for (int q = 0; q < static_cast<int>(Parameters::kNames.size()); ++q)
     if (wide_parameter(params[q])) centre[q] = Interval(mid(params[q]));
@@ -91,6 +93,21 @@ std::vector<WorkItem> CaseAnalysis::initial_items(std::int32_t cell, std::uint64
       if (!(b[0] > b[5])) out.push_back(b);
     return out;
   };
+  // With the mirror the continuation searches take the half θ2 ≥ 0 of J (cusps) and
+  // m2 ≥ 0 of the ball domain; the pair items wholly in θ2(a) + θ2(b) < 0 hold nothing
+  // to search (mirror_half_excluded).
+  Box<2> j_half = j;
+  Box<4> ball_half = BallDomain::box_covering(kBallCoverage);
+  if (mirrored_) {
+    j_half(0) = Interval(0.0, hi(j(0)));
+    ball_half(kM2) = Interval(0.0, hi(ball_half(kM2)));
+  }
+  auto mirror_kept = [this](std::vector<FlatBox> boxes) {
+    std::vector<FlatBox> out;
+    for (const FlatBox& b : boxes)
+      if (!(mirrored_ && mirror_half_excluded(Interval(b[0], b[1]), Interval(b[4], b[5])))) out.push_back(b);
+    return out;
+  };
   if (settings_.search_cusps && !skipped()) {
     std::vector<FlatBox> boxes;
     for (const Box<2>& piece : domain_.outside_bands())
@@ -99,7 +116,7 @@ std::vector<WorkItem> CaseAnalysis::initial_items(std::int32_t cell, std::uint64
     if (by_continuation()) {
       boxes.clear();
       const int c = settings_.cusp_split;
-      split_grid<2 + kSwept>(CuspContinuationProblem::whole(j, parameters(), *swept_), {c, c, 1, 1, 1}, boxes);
+      split_grid<2 + kSwept>(CuspContinuationProblem::whole(j_half, parameters(), *swept_), {c, c, 1, 1, 1}, boxes);
       add_all(SearchKind::CuspContinuation, boxes);
     }
   }
@@ -112,13 +129,13 @@ std::vector<WorkItem> CaseAnalysis::initial_items(std::int32_t cell, std::uint64
     add_all(SearchKind::Pair, ordered(boxes));
     if (by_continuation()) {
       boxes.clear();
-      split_grid<4 + kSwept>(BallContinuationProblem::whole(BallDomain::box_covering(kBallCoverage), parameters(), *swept_),
+      split_grid<4 + kSwept>(BallContinuationProblem::whole(ball_half, parameters(), *swept_),
                              {ball_parts[0], ball_parts[1], ball_parts[2], ball_parts[3], 1, 1, 1}, boxes);
       add_all(SearchKind::BallContinuation, boxes);
       boxes.clear();
       split_grid<4 + kSwept>(with_parameters<4>(Box<4>(j(0), j(1), j(0), j(1)), parameters(), *swept_),
                              {n, n, n, n, 1, 1, 1}, boxes);
-      add_all(SearchKind::PairContinuation, ordered(boxes));
+      add_all(SearchKind::PairContinuation, mirror_kept(ordered(boxes)));
     }
   }
   if (collision_)
@@ -250,7 +267,8 @@ ItemRunner::ItemRunner(const CaseAnalysis& a, const WorkItem& item) : item_(item
       search_ = searcher<BallContinuationProblem>(item, continuation(), a.parameters(), a.swept(), precision);
       break;
     case SearchKind::PairContinuation:
-      search_ = searcher<PairContinuationProblem>(item, continuation(), a.parameters(), a.swept(), precision);
+      search_ = searcher<PairContinuationProblem>(item, continuation(), a.parameters(), a.swept(), precision,
+                                                  a.mirrored());
       break;
     case SearchKind::Collision: {
       const CollisionAnalysis* c = a.collision();

@@ -54,6 +54,10 @@ class CaseAnalysis {
   const CaseSystems& search_systems() const { return centre_ ? *centre_ : *box_; }
   const SearchSettings& search_settings() const { return centre_ ? centre_settings_ : settings_; }
   static constexpr double kCentrePrecision = 1e-4;
+  /// By continuation, and every robot of the box has the θ2 mirror (model/mirror.hpp)
+  /// with J symmetric under it: the continuation searches cover half of their domains,
+  /// θ2 ≥ 0 (cusps), m2 ≥ 0 (ball), θ2(a) + θ2(b) ≥ 0 (pairs; src/DESIGN.md §Continuation).
+  bool mirrored() const { return mirrored_; }
   /// The wide parameters swept as coordinates (by continuation only).
   const Swept& swept() const { return *swept_; }
   /// The systems the continuation searches read on parameter sub-boxes (sub_cell.hpp): a
@@ -72,6 +76,7 @@ class CaseAnalysis {
   InternalMotion im_;
   JointDomain domain_;
   std::optional<Swept> swept_;  // set: by continuation
+  bool mirrored_ = false;
   std::unique_ptr<CaseSystems> centre_;
   SearchSettings centre_settings_;
   std::unique_ptr<SubCellSystems> sub_cells_;

@@ -46,10 +46,14 @@ void BallContinuationProblem::process(const BoxType& b, std::vector<BoxType>& ch
 }
 
 PairContinuationProblem::PairContinuationProblem(SubCellSystems& cell, const Parameters& params,
-                                                 const Swept& swept, double precision)
-    : cell_(cell), params_(params), swept_(swept), precision_(precision) {}
+                                                 const Swept& swept, double precision, bool mirror)
+    : cell_(cell), params_(params), swept_(swept), precision_(precision), mirror_(mirror) {}
 
 void PairContinuationProblem::process(const BoxType& b, std::vector<BoxType>& children, SearchStats& stats) {
+  if (mirror_ && mirror_half_excluded(b(0), b(2))) {
+    ++stats.excluded;  // the mirror images of pairs searched elsewhere
+    return;
+  }
   const Parameters p = parameters_at(params_, swept_, b);
   const CellSystems cell = cell_.at(p);
   const Deviations dev = cell.readings.deviations(p);

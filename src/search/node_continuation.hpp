@@ -64,12 +64,21 @@ class BallContinuationProblem {
   const double precision_;
 };
 
-/// (iii) and (iv) on (θ2, θ3 of a, θ2, θ3 of b, q1, q2, q3).
+/// With the θ2 mirror (model/mirror.hpp), the pairs (a, b) with θ2(a) + θ2(b) < 0 (lifts in
+/// [−π, π]) need no search: a pair with θ2(a) ≤ θ2(b) there is the mirror image, swapped,
+/// of (S b, S a), which has θ2(a) ≤ θ2(b) and a sum > 0 (src/DESIGN.md §Continuation).
+/// True when every pair of the box is such a pair (any rounding: fl(x + y) < 0 ⇒ x + y < 0).
+inline bool mirror_half_excluded(const Interval& theta2_a, const Interval& theta2_b) {
+  return hi(theta2_a) + hi(theta2_b) < 0.0;
+}
+
+/// (iii) and (iv) on (θ2, θ3 of a, θ2, θ3 of b, q1, q2, q3); with `mirror`, over the
+/// pairs with θ2(a) + θ2(b) ≥ 0 only.
 class PairContinuationProblem {
  public:
   using BoxType = Box<4 + kSwept>;
   PairContinuationProblem(SubCellSystems& cell, const Parameters& params, const Swept& swept,
-                          double precision);
+                          double precision, bool mirror = false);
   void process(const BoxType& b, std::vector<BoxType>& children, SearchStats& stats);
   std::vector<UndecidedBox<4>> undecided;  // pair boxes
 
@@ -78,7 +87,7 @@ class PairContinuationProblem {
   const Parameters params_;
   const Swept swept_;
   const double precision_;
+  const bool mirror_;
 };
-
 
 }  // namespace thom

@@ -28,6 +28,9 @@ struct SearchSettings {
   int cover_depth = 9;            // singular-set covering with leaves of side 2π/2^depth
   bool search_cusps = true;
   bool search_nodes = true;
+  // Set: the continuation searches of a box whose robots all have the θ2 mirror
+  // (model/mirror.hpp) search half of their domains (src/DESIGN.md §Continuation).
+  bool mirror = true;
   std::shared_ptr<const CollisionSpec> collision;  // set: also pave joint space for collisions
   // A cell of a sweep whose robots may have internal motion, not all provably, is never
   // proved (it may straddle the onset: a boundary); set: its searches are not run.

@@ -11,6 +11,8 @@ thom_add_gtest(test_solver_parameter_box SOURCES test_parameter_box.cpp LIBS tho
 thom_add_gtest(test_solver_continuation SOURCES test_continuation.cpp LIBS thom_solver_checks)
 thom_add_gtest(test_solver_internal_motion SOURCES test_internal_motion_cells.cpp LIBS thom_solver_checks)
 thom_add_gtest(test_solver_line_roots SOURCES test_line_roots.cpp LIBS thom_solver_checks)
+# The θ2 mirror of robots with r3 = β2 = β3 = 0, on the oracle's chain, and where thom uses it.
+thom_add_gtest(test_solver_mirror SOURCES test_mirror.cpp LIBS thom_solver_checks)
 thom_add_gtest(test_solver_singular_set SOURCES test_singular_set.cpp LIBS thom_solver_checks)
 # Random robots (tests/random) against the oracle's census: counts and enclosures.
 thom_add_gtest(test_solver_random_robots SOURCES test_random_robots.cpp LIBS thom_solver_checks)

@@ -291,6 +291,41 @@ TEST(SubCellSystems, ACellTakesTheSameBoxesWithATinyCache) {
   expect_proved_with_the_same_boxes(tiny, plain);
 }
 
+// The θ2 mirror (src/DESIGN.md §Continuation, "Half the domains"; on by default, so every
+// chart test here runs with it): cells with 4 cusps and no node, 4 cusps and 2 nodes at
+// small d4, and internal motion with 2 cusps and 2 nodes are proved with the same counts
+// as with `mirror = no`, in fewer boxes, and the oracle finds the counts inside; a cell
+// holding a change of cusps right on the mirror's line θ2 = π (where {σ = 0} touches an
+// internal-motion line, d3 ≈ 1.19 at d4 = 3.35) is not proved, and the oracle finds
+// two cusp counts at its sides.
+TEST(MirrorCells, ProvedWithTheSameCountsInFewerBoxesAndAChangeOnTheMirrorLineIsNotProved) {
+  const std::pair<std::string, std::string> cells[] = {
+      {"[2.0, 2.1] / 1", "[1.0, 1.1] / 1"}, {"[2.5, 2.6] / 1", "[0.5, 0.6] / 1"}, {"[1.0, 1.1] / 1", "[2.0, 2.1] / 1"}};
+  auto without_mirror = [](std::string text) { return text.replace(text.find("[search]\n"), 9, "[search]\nmirror = no\n"); };
+  for (const auto& [d3, d4] : cells) {
+    const std::string name = "mirror_" + d3 + "_" + d4, text = sweep_text(d3, d4, true, 0, 0);
+    const thom::RunRecord half = thom::drive::finished(thom::parse_config("half.cfg", text));
+    const thom::RunRecord whole = thom::drive::finished(thom::parse_config("whole.cfg", without_mirror(text)));
+    const thom::CellState &h = half.cells.at(0), &w = whole.cells.at(0);
+    ASSERT_EQ(h.status, thom::CellStatus::Proved) << name;
+    ASSERT_EQ(w.status, thom::CellStatus::Proved) << name;
+    EXPECT_EQ(h.report.cusps.size(), w.report.cusps.size()) << name;
+    EXPECT_EQ(h.report.nodes.size(), w.report.nodes.size()) << name;
+    const std::uint64_t half_boxes = h.report.cusp_stats.boxes + h.report.node_stats.boxes,
+                        whole_boxes = w.report.cusp_stats.boxes + w.report.node_stats.boxes;
+    EXPECT_LT(half_boxes, 0.8 * whole_boxes) << name << ": the point searches of the centre are not halved, the rest is";
+    std::cout << name << ": " << half_boxes << " boxes with the mirror, " << whole_boxes << " without" << std::endl;
+    expect_the_oracles_counts(h, name, 2);
+  }
+  const std::string across = sweep_text("[1.15, 1.25] / 1", "[3.3, 3.4] / 1", false, 0, 0, "1e-3");
+  const thom::RunRecord run = thom::drive::finished(thom::parse_config("across.cfg", across));
+  EXPECT_EQ(run.cells.at(0).status, thom::CellStatus::Boundary);
+  const reference::Census left = reference::take_census(design(1.15, 3.35), torus_census()),
+                          right = reference::take_census(design(1.25, 3.35), torus_census());
+  ASSERT_EQ(left.unresolved_cusp_candidates + right.unresolved_cusp_candidates, 0);
+  EXPECT_NE(left.cusps.size(), right.cusps.size()) << "no change of cusps in the cell";
+}
+
 // A cell 0.2 × 0.2 × 0.1 of the classification (4 cusps and 2 nodes for every robot of
 // it): r2 was an interval coefficient of the continuation boxes, never narrowed by
 // sub-box systems, and the cell gave up; with r2 a coordinate too it is proved.
