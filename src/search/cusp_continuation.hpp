@@ -16,7 +16,9 @@
 // is a covering, so every p of P has the same number of cusps. The count at the centre
 // of P, proved by a point search, holds for the whole box. Boxes are (θ2, θ3, q1, q2,
 // q3), q the (at most three) wide parameters (swept.hpp); where neither holds at the
-// precision the box is reported: there the count may change.
+// precision the box is reported: there the count may change. With the θ2 mirror
+// (model/mirror.hpp) (a)–(c) hold at θ exactly when at (−θ2, θ3): J × P is covered by
+// searching θ2 ≥ 0 (CaseAnalysis::mirrored, src/DESIGN.md §Continuation).
 #pragma once
 
 #include <array>

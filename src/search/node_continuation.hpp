@@ -23,7 +23,9 @@
 // continuous node(p). N → P is a covering: every p of P has as many nodes as the centre,
 // whose nodes a point search proves. Regularity at one lift (m + 2πk, φ + π) of a pair is
 // regularity at all, so the domains' seams and the near/far overlap change nothing.
-// Boxes are (ball or pair coordinates, q1, q2, q3), as in the cusp search.
+// Boxes are (ball or pair coordinates, q1, q2, q3), as in the cusp search. With the θ2
+// mirror (model/mirror.hpp) (ii)–(iv) hold at a pair exactly when at its mirror image, so
+// half of each domain is searched (mirror_half_excluded; src/DESIGN.md §Continuation).
 #pragma once
 
 #include <array>
