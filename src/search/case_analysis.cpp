@@ -86,28 +86,24 @@ std::vector<WorkItem> CaseAnalysis::initial_items(std::int32_t cell, std::uint64
   const std::array<int, 4> ball_parts = {settings_.node_split_m, settings_.node_split_m, settings_.node_split_r,
                                          settings_.node_split_phi};
   const int n = settings_.pair_split;
-  // Unordered pairs: items entirely with θ2(a) > θ2(b) hold nothing to search.
-  auto ordered = [](std::vector<FlatBox> boxes) {
+  // Unordered pairs: items entirely with θ2(a) > θ2(b) hold nothing to search; with the
+  // mirror (continuation only) neither do those wholly in θ2(a) + θ2(b) < 0
+  // (mirror_half_excluded).
+  auto pair_items = [](std::vector<FlatBox> boxes, bool mirror) {
     std::vector<FlatBox> out;
     for (const FlatBox& b : boxes)
-      if (!(b[0] > b[5])) out.push_back(b);
+      if (!(b[0] > b[5]) && !(mirror && mirror_half_excluded(Interval(b[0], b[1]), Interval(b[4], b[5]))))
+        out.push_back(b);
     return out;
   };
-  // With the mirror the continuation searches take the half θ2 ≥ 0 of J (cusps) and
-  // m2 ≥ 0 of the ball domain; the pair items wholly in θ2(a) + θ2(b) < 0 hold nothing
-  // to search (mirror_half_excluded).
+  // With the mirror the cusp and ball continuations take the halves θ2 ≥ 0 of J and
+  // m2 ≥ 0 of the ball domain.
   Box<2> j_half = j;
   Box<4> ball_half = BallDomain::box_covering(kBallCoverage);
   if (mirrored_) {
     j_half(0) = Interval(0.0, hi(j(0)));
     ball_half(kM2) = Interval(0.0, hi(ball_half(kM2)));
   }
-  auto mirror_kept = [this](std::vector<FlatBox> boxes) {
-    std::vector<FlatBox> out;
-    for (const FlatBox& b : boxes)
-      if (!(mirrored_ && mirror_half_excluded(Interval(b[0], b[1]), Interval(b[4], b[5])))) out.push_back(b);
-    return out;
-  };
   if (settings_.search_cusps && !skipped()) {
     std::vector<FlatBox> boxes;
     for (const Box<2>& piece : domain_.outside_bands())
@@ -126,7 +122,7 @@ std::vector<WorkItem> CaseAnalysis::initial_items(std::int32_t cell, std::uint64
     add_all(SearchKind::Node, boxes);
     boxes.clear();
     split_grid<4>(Box<4>(j(0), j(1), j(0), j(1)), {n, n, n, n}, boxes);
-    add_all(SearchKind::Pair, ordered(boxes));
+    add_all(SearchKind::Pair, pair_items(boxes, false));
     if (by_continuation()) {
       boxes.clear();
       split_grid<4 + kSwept>(BallContinuationProblem::whole(ball_half, parameters(), *swept_),
@@ -135,7 +131,7 @@ std::vector<WorkItem> CaseAnalysis::initial_items(std::int32_t cell, std::uint64
       boxes.clear();
       split_grid<4 + kSwept>(with_parameters<4>(Box<4>(j(0), j(1), j(0), j(1)), parameters(), *swept_),
                              {n, n, n, n, 1, 1, 1}, boxes);
-      add_all(SearchKind::PairContinuation, mirror_kept(ordered(boxes)));
+      add_all(SearchKind::PairContinuation, pair_items(boxes, mirrored_));
     }
   }
   if (collision_)
