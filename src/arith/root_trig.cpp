@@ -40,17 +40,6 @@ const SeriesTables& tables() {
 const Interval kWhole(-std::numeric_limits<double>::infinity(),
                       std::numeric_limits<double>::infinity());
 
-// Horner sum of coeff[0..n) at u plus a bound on the tail. For |u| ≤ 4 successive terms
-// shrink by a factor ≤ 4/((2n+1)(2n+2)) < 1/2 once n ≥ 1, so the tail is at most twice
-// its first term, whatever the sign of u.
-Interval series(const std::array<Interval, kMaxTerms + 2>& coeff, int n, const Interval& u,
-                double abs_u) {
-  Interval p = coeff[n - 1];
-  for (int i = n - 2; i >= 0; --i) p = p * u + coeff[i];
-  const Interval tail = Interval(2.0) * boost::numeric::pow(Interval(abs_u), n) * coeff[n];
-  return p + symmetric(hi(tail));
-}
-
 int terms_for(double abs_u) {
   // Smallest n with |u|^n/(2n)! below 2^-70 (the d and s tails are smaller still).
   double term = 1.0;
@@ -62,16 +51,36 @@ int terms_for(double abs_u) {
   return n + 1;
 }
 
+// The three series at one double t, in one pass: Horner sums of coeff[0..n) at u = −t,
+// each plus a bound on its tail. Bounds are kept as doubles, not Intervals: u is a
+// point, so each step is [l, h]·u + [cl, ch] with the sign of u fixed, two products and
+// two sums, each rounded upward (the mode every Interval computation runs in), lower
+// bounds as −((−l)·u − cl). For |u| ≤ 4 successive terms shrink by a factor
+// ≤ 4/((2n+1)(2n+2)) < 1/2 once n ≥ 1, so a tail is at most twice its first term,
+// 2·|u|^n·coeff[n], whatever the sign of u.
 RootTrig series_point(double t) {
   const SeriesTables& tb = tables();
   const double abs_u = std::abs(t);
   const int n = terms_for(abs_u);
-  const Interval u(-t);
-  RootTrig r;
-  r.c = series(tb.c, n, u, abs_u);
-  r.s = series(tb.s, n, u, abs_u);
-  r.ds = -series(tb.d, n, u, abs_u);
-  return r;
+  const double u = -t;
+  const std::array<Interval, kMaxTerms + 2>* coeff[3] = {&tb.c, &tb.s, &tb.d};
+  double l[3], h[3];
+  for (int k = 0; k < 3; ++k) l[k] = lo((*coeff[k])[n - 1]), h[k] = hi((*coeff[k])[n - 1]);
+  for (int i = n - 2; i >= 0; --i)
+    for (int k = 0; k < 3; ++k) {
+      const double cl = lo((*coeff[k])[i]), ch = hi((*coeff[k])[i]);
+      const double pl = u >= 0.0 ? l[k] : h[k], ph = u >= 0.0 ? h[k] : l[k];
+      h[k] = ph * u + ch;
+      l[k] = -((-pl) * u - cl);
+    }
+  double power = 1.0;  // ≥ |u|^n: every factor ≥ 0, every product rounded upward
+  for (int i = 0; i < n; ++i) power *= abs_u;
+  Interval out[3];
+  for (int k = 0; k < 3; ++k) {
+    const double tail = 2.0 * power * hi((*coeff[k])[n]);
+    out[k] = Interval(-(tail - l[k]), h[k] + tail, true);
+  }
+  return {out[0], out[1], -out[2]};
 }
 
 // Monotone on [a, b] ⊂ [−4, 1]: C and S from their values at the ends, S' likewise.

@@ -1,12 +1,13 @@
 // Google Benchmark micro-benchmarks of thom's kernels (ns per call): the ball and cusp
 // systems with their Jacobians, one Krawczyk and one Hansen–Sengupta step, a rigorous
-// sincos. Each benchmark first checks that its kernel answers as expected (a Newton
+// sincos, the ball system's C, S, S' (root_trig). Each benchmark first checks that its kernel answers as expected (a Newton
 // step proves the known root unique, sincos encloses libm's value), and reports an
 // error otherwise, so a smoke run catches a kernel that became fast by being wrong.
 #include <cmath>
 
 #include <benchmark/benchmark.h>
 
+#include "arith/root_trig.hpp"
 #include "arith/rounding.hpp"
 #include "arith/sincos.hpp"
 #include "model/kinematic_map.hpp"
@@ -101,6 +102,22 @@ void bm_sincos(benchmark::State& state) {
   }
 }
 
+// C, S, S' over a narrow t near 0, as the ball system meets them (t = r·s², r small).
+void bm_root_trig(benchmark::State& state) {
+  UpwardRounding up;
+  const Interval t(0.0123, 0.0123 + 1e-7);
+  const RootTrig check = root_trig(t);
+  const double q = std::sqrt(0.0123);
+  if (!contains(check.c, std::cos(q)) || !contains(check.s, std::sin(q) / q)) {
+    state.SkipWithError("root_trig does not enclose libm's cos and sin");
+    return;
+  }
+  for (auto _ : state) {
+    RootTrig r = root_trig(t);
+    benchmark::DoNotOptimize(r);
+  }
+}
+
 BENCHMARK(bm_system<CuspFixture>)->Name("cusp_system_value_and_jacobian");
 BENCHMARK(bm_system<BallFixture>)->Name("ball_system_value_and_jacobian");
 BENCHMARK(bm_newton<CuspFixture, NewtonOperator::Krawczyk>)->Name("krawczyk_step_cusp_2d");
@@ -108,6 +125,7 @@ BENCHMARK(bm_newton<CuspFixture, NewtonOperator::HansenSengupta>)->Name("hansen_
 BENCHMARK(bm_newton<BallFixture, NewtonOperator::Krawczyk>)->Name("krawczyk_step_ball_4d");
 BENCHMARK(bm_newton<BallFixture, NewtonOperator::HansenSengupta>)->Name("hansen_sengupta_step_ball_4d");
 BENCHMARK(bm_sincos)->Name("sincos_interval");
+BENCHMARK(bm_root_trig)->Name("root_trig_interval");
 
 }  // namespace
 
