@@ -1,9 +1,12 @@
 #include "arith/sincos.hpp"
 
 #include <array>
+#include <bit>
 #include <cmath>
+#include <cstdint>
 
 #include "arith/constants.hpp"
+#include "arith/rounding.hpp"
 
 namespace thom {
 namespace {
@@ -107,10 +110,10 @@ double cos_quarter(long long n) { return sin_quarter(n + 1); }
 
 constexpr double kMaxReduced = 0.8;  // a little above π/4
 
-}  // namespace
-
-SinCos sincos_point(double x) {
-  if (!std::isfinite(x)) return {kUnit, kUnit};
+// The enclosure at a point, computed. sincos_point below keeps the last few: the searches
+// ask again and again for the same centres (a box's value and Jacobian, its midpoint,
+// siblings cut along the other variable).
+SinCos sincos_computed(double x) {
   const Reduced r = reduce(x);
   if (mag(r.y) > kMaxReduced) return {kUnit, kUnit};
   const SinCos t = taylor(r.y);
@@ -122,6 +125,29 @@ SinCos sincos_point(double x) {
     default: out = {-t.cos, t.sin}; break;
   }
   return {clamp_unit(out.sin), clamp_unit(out.cos)};
+}
+
+}  // namespace
+
+SinCos sincos_point(double x) {
+  if (!std::isfinite(x)) return {kUnit, kUnit};
+  // Keyed by the bits of x (0 and −0 apart), so a kept result is exactly the one
+  // computing would give: results never depend on what was asked before. Only in the
+  // upward mode every Interval computation needs: a call made outside it (a bug) is
+  // neither served nor kept, so it cannot spread to correct callers.
+  if (!rounding_is_upward()) return sincos_computed(x);
+  constexpr int kKept = 4;
+  thread_local std::uint64_t key[kKept] = {};
+  thread_local SinCos kept[kKept];
+  thread_local bool valid[kKept] = {};
+  thread_local int next = 0;
+  const auto bits = std::bit_cast<std::uint64_t>(x);
+  for (int i = 0; i < kKept; ++i)
+    if (valid[i] && key[i] == bits) return kept[i];
+  const SinCos out = sincos_computed(x);
+  key[next] = bits, kept[next] = out, valid[next] = true;
+  next = (next + 1) % kKept;
+  return out;
 }
 
 SinCos sincos(const Interval& x) {

@@ -1,9 +1,12 @@
 #include "trig/harmonics.hpp"
 
 #include <algorithm>
+#include <bit>
+#include <cstdint>
 #include <cstdlib>
 #include <stdexcept>
 
+#include "arith/rounding.hpp"
 #include "arith/sincos.hpp"
 
 namespace thom {
@@ -28,14 +31,29 @@ int WaveSet::index_of(Wave k) const {
 
 namespace {
 
-// powers[n] = (cos nθ, sin nθ) at the point c, n = 0..count-1.
-void powers(double c, int count, std::vector<UnitPair>& out) {
+// at[n] = (cos nθ, sin nθ) at the point c, n = 0..size-1. Kept between calls: boxes cut
+// along the other variable, and a box's midpoint, share their centre c. at[n] does not
+// depend on how many powers are asked for, so a longer table serves a shorter request.
+struct Powers {
+  bool valid = false;
+  std::uint64_t c_bits = 0;
+  std::vector<UnitPair> at;
+};
+
+const std::vector<UnitPair>& powers(double c, int count, Powers& p) {
+  const auto bits = std::bit_cast<std::uint64_t>(c);
+  const bool upward = rounding_is_upward();  // kept only from, and for, the mode required
+  if (upward && p.valid && p.c_bits == bits && static_cast<int>(p.at.size()) >= count) return p.at;
+  p.valid = upward;
+  p.c_bits = bits;
+  std::vector<UnitPair>& out = p.at;
   out.resize(count);
   out[0] = {Interval(1.0), Interval(0.0)};
-  if (count == 1) return;
+  if (count == 1) return out;
   const SinCos sc = sincos_point(c);
   out[1] = {sc.cos, sc.sin};
   for (int n = 2; n < count; ++n) out[n] = clamp_unit(times(out[n - 1], out[1]));
+  return out;
 }
 
 }  // namespace
@@ -44,9 +62,9 @@ void evaluate_harmonics(const WaveSet& set, const Interval& theta2, const Interv
                         Harmonics& h) {
   const double c2 = mid(theta2), c3 = mid(theta3);
   const double rho2 = radius_about(theta2, c2), rho3 = radius_about(theta3, c3);
-  thread_local std::vector<UnitPair> p2, p3;
-  powers(c2, set.max_k2() + 1, p2);
-  powers(c3, set.max_k3() + 1, p3);
+  thread_local Powers of2, of3;
+  const std::vector<UnitPair>& p2 = powers(c2, set.max_k2() + 1, of2);
+  const std::vector<UnitPair>& p3 = powers(c3, set.max_k3() + 1, of3);
   const std::vector<Wave>& waves = set.waves();
   h.at.resize(waves.size());
   for (std::size_t i = 0; i < waves.size(); ++i) {
