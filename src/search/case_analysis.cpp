@@ -247,7 +247,7 @@ ItemRunner::ItemRunner(const CaseAnalysis& a, const WorkItem& item) : item_(item
   const double precision = a.settings().cusp_precision;  // the cell's: the continuation searches'
   switch (item.kind) {
     case SearchKind::Cusp:
-      search_ = searcher<CuspProblem>(item, point.cusp, a.domain(), s);
+      search_ = searcher<CuspProblem>(item, point.cusp(), a.domain(), s);
       break;
     case SearchKind::Node:
       search_ = searcher<NodeProblem>(item, point.ball, point.readings, point.cover, a.domain(), s);

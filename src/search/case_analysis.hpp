@@ -34,7 +34,7 @@ class CaseAnalysis {
   /// The systems of the whole parameter box.
   const CaseSystems& box_systems() const { return *box_; }
   const KinematicMap& map() const { return box_->map; }
-  const CuspSystem& cusp_system() const { return box_->cusp; }
+  const CuspSystem& cusp_system() const { return box_->cusp(); }
   const BallSystem& ball_system() const { return box_->ball; }
   const MapReadings& readings() const { return box_->readings; }
   /// The collision paving of the case, when the settings ask for one (else null).

@@ -1,6 +1,8 @@
 // The systems every search of one parameter box reads, built once per case or cell.
 #pragma once
 
+#include <memory>
+
 #include "model/kinematic_map.hpp"
 #include "search/singular_cover.hpp"
 #include "systems/ball_system.hpp"
@@ -18,9 +20,16 @@ struct ParameterSystems {
   ParameterSystems& operator=(const ParameterSystems&) = delete;
 
   KinematicMap map;
-  CuspSystem cusp;
   BallSystem ball;
   MapReadings readings;
+  /// Built on first use: the costliest of the systems to build (its polynomials hold
+  /// second derivatives), and of a sub-box whose boxes all belong to the node searches it
+  /// is read only once one of them is regular (the line tests). Values do not depend on
+  /// when it is built.
+  const CuspSystem& cusp() const;
+
+ private:
+  mutable std::unique_ptr<CuspSystem> cusp_;
 };
 
 /// Everything the searches read for one parameter box, built once.

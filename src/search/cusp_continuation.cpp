@@ -52,7 +52,7 @@ CuspContinuationProblem::BoxType CuspContinuationProblem::whole(const Box<2>& jo
 
 void CuspContinuationProblem::process(const BoxType& b, std::vector<BoxType>& children, SearchStats& stats) {
   const Parameters p = parameters_at(cell_, swept_, b);
-  const CuspSystem::OnSubBox sys(sys_.at(p).cusp, p);
+  const CuspSystem::OnSubBox sys(sys_.at(p).cusp(), p);
   const Box<2> x = variables_of<2>(b);
   const CuspSystem::Reading rd = sys.read(x);
   if (!may_vanish(rd.F)) {

@@ -37,8 +37,8 @@ void BallContinuationProblem::process(const BoxType& b, std::vector<BoxType>& ch
   }
   Box<2> plus, minus;
   pair_points(x, plus, minus);
-  const CuspSystem::OnSubBox lines(cell.cusp, p);
-  if (regular<4>(jac) && line_pairs_stay(lines, plus, minus)) {
+  // The line tests read the cusp system, built for the sub-box only when first needed.
+  if (regular<4>(jac) && line_pairs_stay(CuspSystem::OnSubBox(cell.cusp(), p), plus, minus)) {
     ++stats.excluded;  // settled: every root here is regular, for every parameter
     return;
   }
@@ -71,8 +71,8 @@ void PairContinuationProblem::process(const BoxType& b, std::vector<BoxType>& ch
     ++stats.excluded;
     return;
   }
-  const CuspSystem::OnSubBox lines(cell.cusp, p);
-  if (regular<4>(jac) && line_pairs_stay(lines, Box<2>(x(0), x(1)), Box<2>(x(2), x(3)))) {
+  if (regular<4>(jac) &&
+      line_pairs_stay(CuspSystem::OnSubBox(cell.cusp(), p), Box<2>(x(0), x(1)), Box<2>(x(2), x(3)))) {
     ++stats.excluded;
     return;
   }

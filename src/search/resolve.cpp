@@ -107,9 +107,9 @@ bool is_cusp_root(const BallRoot& b, const CuspRecord& c, const CaseSystems& sys
   const Box<2> m(b.unique(kM2), b.unique(kM3));
   const Box<2> t = align(c.tight, m);
   if (!box_overlaps<2>(t, m)) return false;
-  const IVector<2> w = sys.cusp.read(t).w;
+  const IVector<2> w = sys.cusp().read(t).w;
   if (box_subset<2>(t, m) && kernel_angle_in(b.unique(kPhi), w)) return true;
-  if (is_cusp_root_on(b, c, sys.map.parameters(), sys.cusp, s, kParameterBisections)) return true;
+  if (is_cusp_root_on(b, c, sys.map.parameters(), sys.cusp(), s, kParameterBisections)) return true;
   // The kernel direction moves with the cusp too: widen φ until it brackets the
   // direction of w over the whole cusp box (all parameters), then prove uniqueness there.
   Box<4> grown = b.unique;
@@ -232,7 +232,7 @@ CaseReport CaseCollector::resolve(const CaseAnalysis& analysis) const {
     minus = JointDomain::reduce(minus);
     const Where wp = dom.locate(plus), wm = dom.locate(minus);
     if (wp == Where::Outside || wm == Where::Outside) return;
-    const CuspSystem& sys = point.cusp;
+    const CuspSystem& sys = point.cusp();
     if (may_share_a_line(sys, plus, minus)) {
       if (!(by_pair ? pair_root_on_line(sys, root.unique) : ball_root_on_line(sys, root.unique)))
         (by_pair ? rep.pair_undecided : rep.node_undecided).push_back({proof, Undecided::InternalMotion});

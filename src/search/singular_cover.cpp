@@ -25,7 +25,7 @@ SingularCover::SingularCover(const MapReadings& map, int depth, bool whole_singu
 int SingularCover::build(const MapReadings& map, const Box<2>& cell, int level, int depth, bool whole) {
   Interval sigma;
   IVector<2> f;
-  map.sigma_and_image(cell, sigma, f);
+  map.sigma_and_image(cell, sigma, f, nullptr, whole);
   if (!contains_zero(sigma) && !(whole && map.may_meet_line(cell))) return -1;
   const int me = static_cast<int>(nodes_.size());
   nodes_.push_back({cell, f, -1});

@@ -18,9 +18,9 @@ Interval value_of(const TrigBundle& b, int poly, const Harmonics& h, const Devia
 
 // det Df as the product of the enclosures of Df: often much tighter than the expanded
 // polynomial along the singular curve.
-Interval MapReadings::narrowed_sigma(const Interval& sigma, const Interval& a, const Interval& b,
-                                     const Interval& c, const Interval& d) const {
-  return sigma_is_det_ ? narrower(sigma, a * d - b * c) : sigma;
+template <class Df>
+Interval MapReadings::narrowed_sigma(const Interval& sigma, Df df) const {
+  return sigma_is_det_ ? narrower(sigma, df(0) * df(3) - df(1) * df(2)) : sigma;
 }
 
 MapReadings::Reading MapReadings::read(const Box<2>& theta, const Deviations* dev) const {
@@ -30,17 +30,18 @@ MapReadings::Reading MapReadings::read(const Box<2>& theta, const Deviations* de
   Reading r;
   r.f = IVector<2>(at(kRho2), at(kZ));
   r.df << at(kDf11), at(kDf12), at(kDf21), at(kDf22);
-  r.sigma = narrowed_sigma(at(kSigma), r.df(0, 0), r.df(0, 1), r.df(1, 0), r.df(1, 1));
+  r.sigma = narrowed_sigma(at(kSigma), [&](int i) { return r.df(i / 2, i % 2); });
   r.dsigma = IVector<2>(at(kDs2), at(kDs3));
   return r;
 }
 
-void MapReadings::sigma_and_image(const Box<2>& theta, Interval& sigma, IVector<2>& f, const Deviations* dev) const {
+void MapReadings::sigma_and_image(const Box<2>& theta, Interval& sigma, IVector<2>& f, const Deviations* dev,
+                                  bool always_image) const {
   thread_local Harmonics h;
   evaluate_harmonics(cheap_.waves(), theta(0), theta(1), h);
   auto at = [&](int k) { return value_of(cheap_, k, h, dev); };
-  sigma = narrowed_sigma(at(0), at(3), at(4), at(5), at(6));
-  f = IVector<2>(at(1), at(2));
+  sigma = narrowed_sigma(at(0), [&](int i) { return at(3 + i); });
+  if (always_image || contains_zero(sigma)) f = IVector<2>(at(1), at(2));
 }
 
 bool MapReadings::may_meet_line(const Box<2>& theta) const {

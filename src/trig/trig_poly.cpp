@@ -52,21 +52,25 @@ void TrigPoly::add_term(Wave k, const ParamForm& a, const ParamForm& b) {
 void TrigPoly::normalise() {
   std::sort(terms_.begin(), terms_.end(),
             [](const Term& x, const Term& y) { return x.k < y.k; });
-  std::vector<Term> merged;
-  for (const Term& t : terms_) {
-    if (!merged.empty() && merged.back().k == t.k) {
-      merged.back().a += t.a;
-      merged.back().b += t.b;
+  // Equal waves merged in place, summed in the sorted order (no second vector: terms are
+  // large and polynomial building is mostly this).
+  std::size_t kept = 0;
+  for (std::size_t i = 0; i < terms_.size(); ++i) {
+    if (kept > 0 && terms_[kept - 1].k == terms_[i].k) {
+      terms_[kept - 1].a += terms_[i].a;
+      terms_[kept - 1].b += terms_[i].b;
     } else {
-      merged.push_back(t);
+      if (kept != i) terms_[kept] = terms_[i];
+      ++kept;
     }
   }
-  std::erase_if(merged, [](const Term& t) { return t.a.is_zero() && t.b.is_zero(); });
-  terms_ = std::move(merged);
+  terms_.resize(kept);
+  std::erase_if(terms_, [](const Term& t) { return t.a.is_zero() && t.b.is_zero(); });
 }
 
 TrigPoly& TrigPoly::operator+=(const TrigPoly& o) {
   adopt_box(o);
+  terms_.reserve(terms_.size() + o.terms_.size());
   for (const Term& t : o.terms_) add_term(t.k, t.a, t.b);
   normalise();
   return *this;
@@ -74,6 +78,7 @@ TrigPoly& TrigPoly::operator+=(const TrigPoly& o) {
 
 TrigPoly& TrigPoly::operator-=(const TrigPoly& o) {
   adopt_box(o);
+  terms_.reserve(terms_.size() + o.terms_.size());
   for (const Term& t : o.terms_) add_term(t.k, -t.a, -t.b);
   normalise();
   return *this;
@@ -94,6 +99,7 @@ TrigPoly operator*(const TrigPoly& p, const TrigPoly& q) {
   TrigPoly r;
   r.box_ = p.box_ ? p.box_ : q.box_;
   const ParamBox* box = r.box_.get();
+  r.terms_.reserve(2 * p.terms_.size() * q.terms_.size());
   for (const TrigPoly::Term& s : p.terms_) {
     for (const TrigPoly::Term& t : q.terms_) {
       const ParamForm ac = multiply(s.a, t.a, box), bd = multiply(s.b, t.b, box);
@@ -110,6 +116,7 @@ TrigPoly operator*(const TrigPoly& p, const TrigPoly& q) {
 TrigPoly TrigPoly::derivative(int var) const {
   TrigPoly r;
   r.box_ = box_;
+  r.terms_.reserve(terms_.size());
   for (const Term& t : terms_) {
     const Interval kv(static_cast<double>(t.k[var]));
     r.add_term(t.k, kv * t.b, -(kv * t.a));

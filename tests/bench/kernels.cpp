@@ -1,6 +1,7 @@
 // Google Benchmark micro-benchmarks of thom's kernels (ns per call): the ball and cusp
 // systems with their Jacobians, one Krawczyk and one Hansen–Sengupta step, a rigorous
-// sincos, the ball system's C, S, S' (root_trig). Each benchmark first checks that its kernel answers as expected (a Newton
+// sincos, the ball system's C, S, S' (root_trig), and what every cell and design pays
+// before its first box: building its systems (CaseAnalysis) and a sub-box's systems. Each benchmark first checks that its kernel answers as expected (a Newton
 // step proves the known root unique, sincos encloses libm's value), and reports an
 // error otherwise, so a smoke run catches a kernel that became fast by being wrong.
 #include <cmath>
@@ -12,6 +13,8 @@
 #include "arith/sincos.hpp"
 #include "model/kinematic_map.hpp"
 #include "newton/interval_newton.hpp"
+#include "search/case_analysis.hpp"
+#include "search/case_systems.hpp"
 #include "systems/ball_system.hpp"
 #include "systems/cusp_system.hpp"
 
@@ -96,8 +99,12 @@ void bm_sincos(benchmark::State& state) {
     state.SkipWithError("sincos does not enclose libm's sin/cos");
     return;
   }
+  // Ends that vary from call to call: sincos_point keeps its last few results, and the
+  // figure is for computing one.
+  double shift = 0.0;
   for (auto _ : state) {
-    SinCos r = sincos(x);
+    shift = shift < 0.5 ? shift + 0x1p-20 : 0.0;
+    SinCos r = sincos(Interval(0.7 + shift, 0.7 + 1e-6 + shift));
     benchmark::DoNotOptimize(r);
   }
 }
@@ -118,6 +125,46 @@ void bm_root_trig(benchmark::State& state) {
   }
 }
 
+// A chart cell (d3, d4 wide), a classification cell (r2 wide too) and a point design, as
+// the sweeps meet them: their whole CaseAnalysis (the systems of the box and of its
+// centre, the singular-set covers, the internal-motion lines).
+enum class CellKind { Point, Chart, Classification };
+
+Parameters cell_of(CellKind kind) {
+  Parameters p = manipulator(1, 2.2, 1.0, 0.5);
+  if (kind == CellKind::Point) return p;
+  p.d3 = Interval(2.2, 2.4), p.d4 = Interval(1.0, 1.2);
+  if (kind == CellKind::Classification) p.r2 = Interval(0.48, 0.86);
+  return p;
+}
+
+template <CellKind K>
+void bm_case_analysis(benchmark::State& state) {
+  UpwardRounding up;
+  SearchSettings s;
+  s.theta2 = s.theta3 = Interval(-hi(pi_interval()), hi(pi_interval()));
+  const Parameters p = cell_of(K);
+  if (!CaseAnalysis(p, s).internal_motion().lines.empty()) {
+    state.SkipWithError("d4 < d3 at r3 = 0: the cell has no internal motion");
+    return;
+  }
+  for (auto _ : state) {
+    CaseAnalysis a(p, s);
+    benchmark::DoNotOptimize(a);
+  }
+}
+
+// The systems of one parameter sub-box (src/search/sub_cell.hpp), a 1/16 of the chart cell.
+void bm_sub_box_systems(benchmark::State& state) {
+  UpwardRounding up;
+  Parameters p = manipulator(1, 2.2, 1.0, 0.5);
+  p.d3 = Interval(2.2, 2.25), p.d4 = Interval(1.0, 1.05);
+  for (auto _ : state) {
+    ParameterSystems s(p);
+    benchmark::DoNotOptimize(s);
+  }
+}
+
 BENCHMARK(bm_system<CuspFixture>)->Name("cusp_system_value_and_jacobian");
 BENCHMARK(bm_system<BallFixture>)->Name("ball_system_value_and_jacobian");
 BENCHMARK(bm_newton<CuspFixture, NewtonOperator::Krawczyk>)->Name("krawczyk_step_cusp_2d");
@@ -126,6 +173,10 @@ BENCHMARK(bm_newton<BallFixture, NewtonOperator::Krawczyk>)->Name("krawczyk_step
 BENCHMARK(bm_newton<BallFixture, NewtonOperator::HansenSengupta>)->Name("hansen_sengupta_step_ball_4d");
 BENCHMARK(bm_sincos)->Name("sincos_interval");
 BENCHMARK(bm_root_trig)->Name("root_trig_interval");
+BENCHMARK(bm_case_analysis<CellKind::Point>)->Name("case_analysis_point_design")->Unit(benchmark::kMillisecond);
+BENCHMARK(bm_case_analysis<CellKind::Chart>)->Name("case_analysis_chart_cell")->Unit(benchmark::kMillisecond);
+BENCHMARK(bm_case_analysis<CellKind::Classification>)->Name("case_analysis_classification_cell")->Unit(benchmark::kMillisecond);
+BENCHMARK(bm_sub_box_systems)->Name("sub_box_systems")->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 

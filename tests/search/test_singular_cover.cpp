@@ -101,7 +101,7 @@ TEST_P(Cover, EverySingularPointFoundLiesInAKeptLeaf) {
     const thom::SingularCover::Query q = cover.query(b);
     Interval sigma;
     thom::IVector<2> f;
-    readings.sigma_and_image(b, sigma, f);
+    readings.sigma_and_image(b, sigma, f, nullptr, /*always_image=*/true);
     EXPECT_TRUE(thom::box_overlaps<2>(q.image, f)) << p.theta2;
   }
   EXPECT_EQ(missed, 0);

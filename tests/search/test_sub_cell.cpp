@@ -72,12 +72,12 @@ TEST_F(SubCellCache, ABoxReadsTheSystemsOfItsOwnSubBoxOrOfTheCell) {
   for (int round = 0; round < 2; ++round)  // the second round rebuilds what was dropped
     for (int k = 0; k < 6; ++k) {
       const ParameterSystems own(sub_box(k));
-      ASSERT_TRUE(same(systems.at(sub_box(k)).cusp.value(x), own.cusp.value(x))) << "sub-box " << k;
+      ASSERT_TRUE(same(systems.at(sub_box(k)).cusp().value(x), own.cusp().value(x))) << "sub-box " << k;
     }
   Parameters most = cell();  // 0.6 of the cell: above kOwnSystems, the cell's own
   most.d3 = Interval(2.0, 2.3, true);
-  EXPECT_EQ(&systems.at(most).cusp, &whole.cusp);
-  EXPECT_NE(&systems.at(sub_box(0)).cusp, &whole.cusp);
+  EXPECT_EQ(&systems.at(most).cusp(), &whole.cusp());
+  EXPECT_NE(&systems.at(sub_box(0)).cusp(), &whole.cusp());
 }
 
 }  // namespace
