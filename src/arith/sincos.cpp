@@ -58,34 +58,22 @@ Reduced reduce(double x) {
   return {k, y};
 }
 
-// [l, h]·[zl, zh] + [cl, ch] for z ≥ 0, bounds rounded upward (the mode every Interval
-// computation runs in; lower bounds as −((−l)·z − cl)): with z ≥ 0 the sign of each
-// bound alone picks its end of z, so no case analysis of both signs is needed.
-void mul_add_nonneg(double& l, double& h, double zl, double zh, const Interval& c) {
-  const double nl = -((-l) * (l >= 0.0 ? zl : zh) - lo(c));
-  h = h * (h >= 0.0 ? zh : zl) + hi(c);
-  l = nl;
-}
-
-// sin and cos of every point of y, y small: Horner sums in z = y² ≥ 0.
+// sin and cos of every point of y, y small.
 SinCos taylor(const Interval& y) {
   const TaylorTables& t = tables();
   const Interval z = sqr(y);
-  const double zl = lo(z), zh = hi(z);
-  double sl = lo(t.sin_coeff[kTerms - 1]), sh = hi(t.sin_coeff[kTerms - 1]);
-  double cl = lo(t.cos_coeff[kTerms - 1]), ch = hi(t.cos_coeff[kTerms - 1]);
+  Interval s = t.sin_coeff[kTerms - 1];
+  Interval c = t.cos_coeff[kTerms - 1];
   for (int n = kTerms - 2; n >= 0; --n) {
-    mul_add_nonneg(sl, sh, zl, zh, t.sin_coeff[n]);
-    mul_add_nonneg(cl, ch, zl, zh, t.cos_coeff[n]);
+    s = s * z + t.sin_coeff[n];
+    c = c * z + t.cos_coeff[n];
   }
-  Interval s = Interval(sl, sh, true) * y;
-  Interval c(cl, ch, true);
+  s *= y;
   // Lagrange remainders: every derivative of sin and cos is bounded by 1.
-  const double a = mag(y);
-  double a2k = 1.0;  // ≥ a^(2·kTerms): factors ≥ 0, products rounded upward
-  for (int n = 0; n < 2 * kTerms; ++n) a2k *= a;
-  s += symmetric(a2k * a * hi(t.sin_rest));
-  c += symmetric(a2k * hi(t.cos_rest));
+  const Interval a = Interval(mag(y));
+  const Interval a2k = boost::numeric::pow(a, 2 * kTerms);
+  s += symmetric(hi(a2k * a * t.sin_rest));
+  c += symmetric(hi(a2k * t.cos_rest));
   return {s, c};
 }
 
