@@ -5,7 +5,9 @@
 // end points a few ulps either side of multiples of π/2, and signed zeros.
 #include <gtest/gtest.h>
 
+#include <cfenv>
 #include <cmath>
+#include <cstring>
 #include <string>
 #include <vector>
 
@@ -168,6 +170,31 @@ TEST(Trig, IntervalsEncloseTheExactRange) {
   std::printf("[arith] worst excess width of sincos over the exact range: %.3g\n", worst_excess);
   std::printf("[arith] extrema the 256-bit pi bracket could not place: %lld\n",
               thom_test::undecided_extrema() - undecided_before);
+}
+
+// sincos_point keeps its last few results (src/DESIGN.md §Arithmetic). A kept result must
+// be the one computing gives, bit for bit, and a call outside the upward mode (a bug in its
+// caller) must neither be served a kept result nor leave one behind.
+TEST(Trig, KeptPointResultsAreTheComputedOnes) {
+  auto bits_equal = [](const thom::SinCos& a, const thom::SinCos& b) {
+    return std::memcmp(&a, &b, sizeof a) == 0;
+  };
+  RandomDoubles rnd(1414213);
+  std::vector<double> xs;
+  for (int i = 0; i < 64; ++i) xs.push_back(random_point(rnd));
+  std::vector<thom::SinCos> computed;
+  for (double x : xs) computed.push_back(upward([&] { return thom::sincos_point(x); }));
+  int differ = 0;
+  for (std::size_t i = 0; i < xs.size(); ++i) {
+    // Asked again at once: kept.
+    EXPECT_TRUE(bits_equal(upward([&] { return thom::sincos_point(xs[i]); }), computed[i])) << xs[i];
+    // Asked in the nearest mode, then again in the upward mode: never the nearest answer.
+    std::fesetround(FE_TONEAREST);
+    const thom::SinCos nearest = thom::sincos_point(xs[i]);
+    differ += bits_equal(nearest, computed[i]) ? 0 : 1;
+    EXPECT_TRUE(bits_equal(upward([&] { return thom::sincos_point(xs[i]); }), computed[i])) << xs[i];
+  }
+  EXPECT_GT(differ, 0) << "the modes gave the same bits everywhere: this test could not fail";
 }
 
 }  // namespace
