@@ -21,13 +21,13 @@ BallContinuationProblem::BoxType BallContinuationProblem::whole(const Box<4>& ba
 void BallContinuationProblem::process(const BoxType& b, std::vector<BoxType>& children, SearchStats& stats) {
   const Parameters p = parameters_at(params_, swept_, b);
   const CellSystems cell = cell_.at(p);
-  const Deviations dev = cell.readings.deviations(p);
+  const Deviations dev = cell.systems.readings.deviations(p);
   const Box<4> x = variables_of<4>(b);
-  if (ball_box_excluded(x, cell.domain, cell.cover, cell.readings, &dev)) {
+  if (ball_box_excluded(x, cell.domain, cell.cover, cell.systems.readings, &dev)) {
     ++stats.excluded;
     return;
   }
-  const BallSystem::OnSubBox sys(cell.ball, p);
+  const BallSystem::OnSubBox sys(cell.systems.ball, p);
   IVector<4> v;
   IMatrix<4> jac;
   sys.evaluate(x, &v, &jac);
@@ -56,14 +56,14 @@ void PairContinuationProblem::process(const BoxType& b, std::vector<BoxType>& ch
   }
   const Parameters p = parameters_at(params_, swept_, b);
   const CellSystems cell = cell_.at(p);
-  const Deviations dev = cell.readings.deviations(p);
+  const Deviations dev = cell.systems.readings.deviations(p);
   const Box<4> x = variables_of<4>(b);
   // Pairs within kBallCoverage have a lift in the ball search's domain: its part.
-  if (pair_box_excluded(x, cell.domain, cell.cover, cell.readings, &dev, kBallCoverage)) {
+  if (pair_box_excluded(x, cell.domain, cell.cover, cell.systems.readings, &dev, kBallCoverage)) {
     ++stats.excluded;
     return;
   }
-  const PairSystem sys(cell.readings, dev);
+  const PairSystem sys(cell.systems.readings, dev);
   IVector<4> v;
   IMatrix<4> jac;
   sys.evaluate(x, &v, &jac);

@@ -28,7 +28,7 @@ CellSystems SubCellSystems::at(const Parameters& p) {
   double share = 1.0;  // the sub-box's part of the cell, swept parameters only
   for (int q : swept_)
     if (q >= 0 && width(whole[q]) > 0.0) share *= width(p[q]) / width(whole[q]);
-  if (share > kOwnSystems) return CellSystems{cell_, cell_.ball, cell_.readings, cell_.cover, domain_};
+  if (share > kOwnSystems) return CellSystems{cell_, cell_.cover, domain_};
   Key key{};
   for (int k = 0; k < kSwept; ++k)
     if (swept_[k] >= 0) key[2 * k] = lo(p[swept_[k]]), key[2 * k + 1] = hi(p[swept_[k]]);
@@ -47,7 +47,7 @@ CellSystems SubCellSystems::at(const Parameters& p) {
     }
   }
   const ParameterSystems& s = *it->second.systems;
-  return CellSystems{s, s.ball, s.readings, cell_.cover, domain_};
+  return CellSystems{s, cell_.cover, domain_};
 }
 
 }  // namespace thom

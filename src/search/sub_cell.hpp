@@ -27,9 +27,7 @@ namespace thom {
 /// the box (read on its sub-box with OnSubBox, Deviations), the cell's singular-set cover
 /// (it encloses {σ = 0} for every parameter of the cell, so of the sub-box) and domain.
 struct CellSystems {
-  const ParameterSystems& systems;  // the sub-box's own, or the cell's
-  const BallSystem& ball;
-  const MapReadings& readings;
+  const ParameterSystems& systems;  // the sub-box's own (ball, readings), or the cell's
   const SingularCover& cover;
   const JointDomain& domain;
   const CuspSystem& cusp() const { return systems.cusp(); }
