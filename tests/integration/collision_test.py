@@ -13,7 +13,6 @@ import os
 import shutil
 import subprocess
 import sys
-import time
 
 import h5py
 import numpy as np
@@ -104,16 +103,14 @@ def main():
     for k, (fraction, resume_ranks) in enumerate(((0.02, 3), (0.5, 1))):
         out = os.path.join(WORK, f"slow_killed_{k}.h5")
         proc = jobs.start(MPIEXEC, 2, [THOM, slow, "-o", out, "--quiet"], out + ".log")
-        start = time.time()
-        while time.time() - start < 120 and proc.poll() is None:
-            try:
-                with h5py.File(out, "r") as f:
-                    if len(f["checkpoint/raw/collision/box"]) >= fraction * total:
-                        break
-            except (OSError, KeyError):
-                pass
-            time.sleep(0.01)
-        jobs.kill_job(proc)
+        try:
+            jobs.wait_for_file(proc, out, lambda f: len(f["checkpoint/raw/collision/box"]) >= fraction * total,
+                               120, f"kill {k}")
+        except jobs.TestFailure as e:
+            fail(str(e))
+            continue
+        finally:
+            jobs.kill_job(proc)
         st = jobs.state(out)
         if st is None or st[0] == "complete":
             fail(f"kill {k}: the job was not caught running (state {st})")

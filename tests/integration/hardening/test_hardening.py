@@ -52,7 +52,9 @@ d3 = [0.5, 3] / 40000
 d4 = [0.2, 2] / 40000
 """
 
-# A sweep of a few seconds (cusps only), to be interrupted by SIGTERM after a second.
+# A sweep of some 20 s here (cusps only), interrupted by SIGTERM after a second and again
+# after a second of its resumption: neither run may end by itself, even on a machine several
+# times faster (with 400 cells, 2 s here, the resumed run ended first on CI).
 MEDIUM_SWEEP = """[manipulator]
 d2 = 1
 d3 = 1.5
@@ -64,7 +66,7 @@ cusp_precision = 1e-3
 [output]
 flush_seconds = 0.2
 [sweep]
-d3 = [1.3, 1.7] / 400
+d3 = [1.3, 1.7] / 4000
 """
 
 # A small sweep (2 cells, cusps only) that takes a fraction of a second.

@@ -45,6 +45,44 @@ def session_pids(sid):
     return pids
 
 
+def signal_job(proc, sig):
+    for pid in session_pids(proc.pid):
+        try:
+            os.kill(pid, sig)
+        except ProcessLookupError:
+            pass
+
+
+def hold(proc, timeout=5):
+    """SIGSTOP to every process of the job (again to any that a process of the job started
+    meanwhile); returns once each is stopped (or gone)."""
+    deadline = time.time() + timeout
+    while True:
+        running = [(pid, st) for pid in session_pids(proc.pid) if (st := process_state(pid)) not in ("T", "t", "Z", None)]
+        if not running:
+            return
+        if time.time() > deadline:
+            raise TestFailure(f"processes of the job not stopped {timeout} s after SIGSTOP (pid, state): {running}")
+        for pid, _ in running:
+            try:
+                os.kill(pid, signal.SIGSTOP)
+            except ProcessLookupError:
+                pass
+        time.sleep(0.0005)
+
+
+def release(proc):
+    signal_job(proc, signal.SIGCONT)
+
+
+def process_state(pid):
+    try:
+        with open(f"/proc/{pid}/stat") as f:
+            return f.read().rsplit(")", 1)[1].split()[0]
+    except OSError:
+        return None
+
+
 def kill_job(proc, timeout=20):
     """SIGKILL to every process of the job's session; waits until none is left."""
     deadline = time.time() + timeout
@@ -65,6 +103,7 @@ def kill_job(proc, timeout=20):
 
 
 def wait(proc, timeout, what):
+    release(proc)  # a job held by wait_for runs on
     try:
         return proc.wait(timeout)
     except subprocess.TimeoutExpired:
@@ -87,7 +126,7 @@ def state(path):
 
 
 def wait_for_file(proc, path, ready, timeout, what):
-    """Polls the result file until ready(h5py.File) holds (while it is being rewritten)."""
+    """wait_for with ready(h5py.File)."""
     def check(*_):
         try:
             with h5py.File(path, "r") as f:
@@ -97,17 +136,28 @@ def wait_for_file(proc, path, ready, timeout, what):
     return wait_for(proc, path, check, timeout, what)
 
 
+# How long a job runs between two looks at its result file (FREQUENT_OUTPUT rewrites it
+# every 10 ms, so most looks see a new state).
+STEP_SECONDS = 0.004
+
+
 def wait_for(proc, path, ready, timeout, what):
-    """Polls the result file until ready(status, outstanding) holds; returns that state."""
+    """Runs the job in steps of STEP_SECONDS and holds it still (SIGSTOP) while it reads the
+    result file, until ready(status, outstanding) holds; returns that state with the job
+    held, for the caller to kill (kill_job) or let go on (release, wait). Held, the job
+    cannot move past the moment between the look and the kill, and a short job on a fast
+    machine is looked at as often as a long one: the moments do not depend on its speed."""
     deadline = time.time() + timeout
     while time.time() < deadline:
+        release(proc)
+        time.sleep(STEP_SECONDS)
+        hold(proc)
         s = state(path)
         if s is not None and ready(*s):
             return s
         if proc.poll() is not None:
             raise JobTooShort(f"{what}: the job ended (status {proc.returncode}, file state {state(path)}) "
                               "before the moment to interrupt it; the job is too short")
-        time.sleep(0.002)
     kill_job(proc)
     raise TestFailure(f"{what}: the moment to interrupt never came within {timeout} s (file state {state(path)})")
 
