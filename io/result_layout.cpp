@@ -37,7 +37,7 @@ SearchStats stats_at(const std::uint64_t* p) {
 }
 
 Undecided reason_at(const std::string& path, std::int8_t r) {
-  if (r < 0 || r > static_cast<int>(Undecided::AtFloor)) throw h5::LayoutError("'" + path + "' holds an unknown reason " + std::to_string(r));
+  if (r < 0 || r > static_cast<int>(Undecided::RootMotion)) throw h5::LayoutError("'" + path + "' holds an unknown reason " + std::to_string(r));
   return static_cast<Undecided>(r);
 }
 

@@ -19,7 +19,7 @@ namespace thom {
 
 inline constexpr const char* kFormatName = "thom-2";
 inline constexpr const char* kParameterNames = "d2,d3,d4,r2,r3,beta2,beta3";
-inline constexpr const char* kReasonMeaning = "0 at precision, 1 degenerate root, 2 on a border, 3 count may change in the cell, 4 internal motion, 5 at the floor";
+inline constexpr const char* kReasonMeaning = "0 at precision, 1 degenerate root, 2 on a border, 3 count may change in the cell, 4 internal motion, 5 at the floor, 6 root motion";
 inline constexpr const char* kStatusMeaning = "0 proved, 1 boundary, 2 undecided, 3 refined";
 inline constexpr const char* kCuspProofMeaning =
     "0 cusp boxes hold for the whole cell, 1 count by continuation: cusp boxes of the cell centre";

@@ -21,10 +21,29 @@ template bool preconditioner<4>(const IMatrix<4>&, Eigen::Matrix<double, 4, 4>&)
 
 namespace {
 
+// Y·F(c) is at least twice as wide as X in some coordinate while ‖I − Y·F'(X)‖∞ < 1 (the
+// regime where the operators contract: Y·F(c) is then the offset of the root from c for
+// each parameter, not an artefact of a poor Y on a wide, curved box; there ‖I − Y·F'(X)‖
+// runs to thousands). Over a parameter box the width is the motion of the root, which
+// cutting X does not reduce (‖I − Y·F'(X)‖ stays near the part the parameters give it).
+template <int N>
+bool root_moves_more(const IVector<N>& yf, const IMatrix<N>& a, const Box<N>& x) {
+  bool wider = false;
+  for (int i = 0; i < N; ++i)
+    if (width(yf(i)) >= 2.0 * width(x(i))) wider = true;
+  if (!wider) return false;
+  for (int i = 0; i < N; ++i) {
+    double row = 0.0;
+    for (int j = 0; j < N; ++j) row += mag((i == j ? Interval(1.0) : Interval(0.0)) - a(i, j));
+    if (!(row < 1.0)) return false;
+  }
+  return true;
+}
+
 // The image N(X) of the operator, and whether it lies in the interior of X.
 template <int N>
 bool image(const SquareSystem<N>& sys, const Box<N>& x, const IMatrix<N>& jac, NewtonOperator op,
-           Box<N>& out, bool& interior, bool& empty) {
+           Box<N>& out, bool& interior, bool& empty, bool* moves_more = nullptr) {
   const Point<N> c = midpoint<N>(x);
   const IVector<N> fc = sys.value(point_box<N>(c));
   Box<N> d;  // X − c
@@ -37,6 +56,7 @@ bool image(const SquareSystem<N>& sys, const Box<N>& x, const IMatrix<N>& jac, N
   if (!preconditioner<N>(jac, y)) return false;
   const IVector<N> yf = mul<N>(y, fc);
   const IMatrix<N> a = mul<N>(y, jac);
+  if (moves_more) *moves_more = root_moves_more<N>(yf, a, x);
   // And preconditioned: near a nearly singular root set, a row of Y is close to the
   // combination of the equations that the near-roots cannot satisfy; the operators below
   // divide by its diagonal, which then holds 0.
@@ -92,13 +112,13 @@ template <int N>
 NewtonResult<N> newton_step(const SquareSystem<N>& sys, const Box<N>& x, const IMatrix<N>& jac,
                             NewtonOperator op) {
   Box<N> img;
-  bool interior = false, empty = false;
-  if (!image<N>(sys, x, jac, op, img, interior, empty)) return {NewtonVerdict::Stalled, x};
+  bool interior = false, empty = false, moves_more = false;
+  if (!image<N>(sys, x, jac, op, img, interior, empty, &moves_more)) return {NewtonVerdict::Stalled, x};
   if (empty) return {NewtonVerdict::Empty, x};
   Box<N> meet;
   if (!box_intersect<N>(img, x, meet)) return {NewtonVerdict::Empty, x};
   if (interior) return {NewtonVerdict::Unique, meet};
-  return {contracted<N>(x, meet, 0.0) ? NewtonVerdict::Contracted : NewtonVerdict::Stalled, meet};
+  return {contracted<N>(x, meet, 0.0) ? NewtonVerdict::Contracted : NewtonVerdict::Stalled, meet, moves_more};
 }
 
 template <int N>

@@ -21,6 +21,12 @@ template <int N>
 struct NewtonResult {
   NewtonVerdict verdict;
   Box<N> box;
+  // Y·F(c) alone is at least twice as wide as X in some coordinate, with ‖I − Y·F'(X)‖∞
+  // < 1. Over a parameter box that width is the motion of a root of the system as the
+  // parameters vary: the image is at least as wide, so no sub-box of X, nor its
+  // ε-inflation, is proved to hold a root for every parameter (src/DESIGN.md §Branch and
+  // bound, "Root motion").
+  bool root_moves_more = false;
 };
 
 /// One operator application on X (with F'(X) supplied, so callers may reuse it).

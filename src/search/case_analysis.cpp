@@ -52,7 +52,10 @@ CaseAnalysis::CaseAnalysis(const Parameters& params, const SearchSettings& setti
   // Over a parameter box the roots of each system fill regions, not points: below the
   // precision deeper boxes decide nothing more, so there is no attack (deep_attack.hpp).
   const std::optional<Swept> wide = interval_parameters(params);
-  if (wide) settings_.floor = std::numeric_limits<double>::infinity();
+  if (wide) {
+    settings_.floor = std::numeric_limits<double>::infinity();
+    settings_.over_parameter_box = true;
+  }
   if (settings.collision)
     collision_ = std::make_unique<CollisionAnalysis>(box_->map, settings.collision, settings.theta2, settings.theta3);
   if (!settings.search_cusps || im_.set_aside || !covers_circle(settings.theta2) || !covers_circle(settings.theta3))

@@ -34,7 +34,8 @@ void CuspProblem::step(const Box<2>& x, std::vector<Box<2>>& children, SearchSta
   const double precision = settings_.cusp_precision, floor = settings_.floor_below(precision);
   newton_or_bisect<2>(sys_, x, sys_.jacobian(x), domain_.box(), settings_.newton, deep ? floor : precision, children,
                       stats, [&](const Box<2>& u) { certify(u, stats); },
-                      [&](const Box<2>& y) { at_limit(*this, y, stats, deep, precision, floor); });
+                      [&](const Box<2>& y) { at_limit(*this, y, stats, deep, precision, floor); },
+                      settings_.over_parameter_box ? &undecided : nullptr);
 }
 
 void CuspProblem::certify(const Box<2>& unique, SearchStats& stats) {

@@ -4,6 +4,8 @@
 // ε-inflation near a root (the root often sits on the border), then bisection along the
 // largest smear — or, for a box narrower than `limit_width`, `at_limit` (the attack
 // below the precision, deep_attack.hpp, or the floor) (src/DESIGN.md §Branch and bound).
+// Over a parameter box (`motion` set) a box narrower than the motion of its root is not
+// cut either: it goes to `motion` as Undecided::RootMotion.
 #pragma once
 
 #include <vector>
@@ -18,7 +20,7 @@ namespace thom {
 template <int N, class Certify, class AtLimit>
 void newton_or_bisect(const SquareSystem<N>& sys, const Box<N>& x, const IMatrix<N>& jac, const Box<N>& limit,
                       NewtonOperator op, double limit_width, std::vector<Box<N>>& children, SearchStats& stats,
-                      Certify certify, AtLimit at_limit) {
+                      Certify certify, AtLimit at_limit, std::vector<UndecidedBox<N>>* motion = nullptr) {
   ++stats.newton_calls;
   const NewtonResult<N> nr = newton_step<N>(sys, x, jac, op);
   switch (nr.verdict) {
@@ -48,6 +50,11 @@ void newton_or_bisect(const SquareSystem<N>& sys, const Box<N>& x, const IMatrix
   }
   if (max_width<N>(y) < limit_width) {
     at_limit(y);
+    return;
+  }
+  if (motion && nr.root_moves_more) {
+    ++stats.indeterminate;
+    motion->push_back({y, Undecided::RootMotion});
     return;
   }
   ++stats.bisections;

@@ -52,7 +52,8 @@ void PairProblem::step(const Box<4>& x, std::vector<Box<4>>& children, SearchSta
   const double precision = settings_.node_precision, floor = settings_.floor_below(precision);
   newton_or_bisect<4>(sys_, x, jac, limit_, settings_.newton, deep ? floor : precision, children, stats,
                       [&](const Box<4>& u) { certify(u, stats); },
-                      [&](const Box<4>& y) { at_limit(*this, y, stats, deep, precision, floor); });
+                      [&](const Box<4>& y) { at_limit(*this, y, stats, deep, precision, floor); },
+                      settings_.over_parameter_box ? &undecided : nullptr);
 }
 
 void PairProblem::certify(const Box<4>& unique, SearchStats& stats) {

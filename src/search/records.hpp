@@ -48,6 +48,9 @@ enum class Undecided : int {
                        // unsearched (internal_motion.hpp)
   AtFloor = 5,       // reached the floor ([search] floor) without a conclusion: a root the
                      // arithmetic cannot isolate (singular, or roots closer than the floor)
+  RootMotion = 6,    // over a parameter box, narrower than the motion of a root as the
+                     // parameters vary: no box this small holds it for every robot
+                     // (newton_branch.hpp)
 };
 
 template <int N>

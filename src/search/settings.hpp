@@ -44,6 +44,10 @@ struct SearchSettings {
   // cell need more is fixed by the cell alone (the box count of a full search does not
   // depend on how the work was cut), so the verdict is the same for any number of ranks.
   std::uint64_t give_up_after_boxes = 0;
+  // Set (CaseAnalysis): the systems are over a wide parameter box and searched as such (no
+  // continuation): a box narrower than its root's motion is left undecided, not cut
+  // (Undecided::RootMotion): cut down to the precision, it would only multiply.
+  bool over_parameter_box = false;
 
   double band() const { return band_width > 0.0 ? band_width : cusp_precision; }
   /// The floor of a search of this precision.

@@ -3,10 +3,12 @@
 // box (by continuation: four wide parameters, the three widest as coordinates, the other
 // an interval coefficient; src/DESIGN.md §Continuation), and the oracle's census must find
 // those counts at the 16 corners, the centre and seeded interior designs; the centre's
-// certified boxes must hold the centre's roots. And a box across a count change must not
-// be proved.
+// certified boxes must hold the centre's roots. With the paper's J (a border) the same
+// boxes are searched plainly, must end, and what they certify must hold. And a box across
+// a count change must not be proved.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <iostream>
 #include <random>
@@ -63,6 +65,29 @@ thom::Parameters box_of(const reference::Design& nominal) {
   return p;
 }
 
+// The robots the oracle checks in a box: its 16 corners, its centre (designs[16], the
+// manipulator the point searches of a continuation run on), 3 seeded interior points.
+std::vector<reference::Design> designs_in(const ToleranceBox& t, const thom::Parameters& box) {
+  std::vector<reference::Design> designs;
+  for (int corner = 0; corner < 16; ++corner) {
+    reference::Design d = t.nominal;
+    for (int i = 0; i < 4; ++i) *field(d, i) = shifted(*field(d, i), (corner >> i & 1) ? +1 : -1);
+    designs.push_back(d);
+  }
+  const thom::Interval* q[4] = {&box.d2, &box.d3, &box.d4, &box.r2};
+  reference::Design centre = t.nominal;
+  for (int i = 0; i < 4; ++i) *field(centre, i) = exact(thom::mid(*q[i]));
+  designs.push_back(centre);
+  std::mt19937_64 rng(20261216 + t.name[0]);
+  for (int k = 0; k < 3; ++k) {
+    reference::Design d = t.nominal;
+    for (int i = 0; i < 4; ++i)
+      *field(d, i) = exact(std::uniform_real_distribution<double>(thom::lo(*q[i]), thom::hi(*q[i]))(rng));
+    designs.push_back(d);
+  }
+  return designs;
+}
+
 class ToleranceBoxes : public ::testing::TestWithParam<ToleranceBox> {};
 
 TEST_P(ToleranceBoxes, BothCountsProvedForEveryRobotAndTheOracleAgrees) {
@@ -77,24 +102,7 @@ TEST_P(ToleranceBoxes, BothCountsProvedForEveryRobotAndTheOracleAgrees) {
   ASSERT_TRUE(r.nodes_proved()) << r.node_undecided.size() << " + " << r.pair_undecided.size() << " undecided";
   EXPECT_TRUE(r.cusps_at_centre && r.nodes_at_centre) << "the counts hold for the box by continuation";
 
-  // The designs the oracle checks: the corners, the centre, seeded interior points.
-  std::vector<reference::Design> designs;
-  for (int corner = 0; corner < 16; ++corner) {
-    reference::Design d = t.nominal;
-    for (int i = 0; i < 4; ++i) *field(d, i) = shifted(*field(d, i), (corner >> i & 1) ? +1 : -1);
-    designs.push_back(d);
-  }
-  const thom::Interval* q[4] = {&box.d2, &box.d3, &box.d4, &box.r2};
-  reference::Design centre = t.nominal;  // the manipulator the point searches ran on
-  for (int i = 0; i < 4; ++i) *field(centre, i) = exact(thom::mid(*q[i]));
-  designs.push_back(centre);
-  std::mt19937_64 rng(20261216 + t.name[0]);
-  for (int k = 0; k < 3; ++k) {
-    reference::Design d = t.nominal;
-    for (int i = 0; i < 4; ++i)
-      *field(d, i) = exact(std::uniform_real_distribution<double>(thom::lo(*q[i]), thom::hi(*q[i]))(rng));
-    designs.push_back(d);
-  }
+  const std::vector<reference::Design> designs = designs_in(t, box);
   for (const reference::Design& d : designs) {
     const reference::Census census = reference::take_census(d, torus_census());
     ASSERT_EQ(census.unresolved_cusp_candidates + census.unresolved_node_candidates, 0) << d.describe();
@@ -105,6 +113,94 @@ TEST_P(ToleranceBoxes, BothCountsProvedForEveryRobotAndTheOracleAgrees) {
       check_nodes(r, d, node_pairs(census), std::string("centre of box ") + t.name);
     }
   }
+}
+
+// With the paper's J, which has a border, there is no continuation: a box is searched as
+// such. There a box narrower than the motion of a root as the parameters vary can never
+// hold that root for every robot; cut down to the node precision (2.5e-10) such boxes
+// never ended (minutes, millions of boxes, for case e with d3 alone ±0.005). Left
+// undecided (Undecided::RootMotion) they end the search at once. What it claims must
+// hold for every robot checked: each certified box holds exactly one root of the robot,
+// each of the robot's cusps lies in a certified or an undecided box, and a count claimed
+// proved is the oracle's.
+std::size_t root_motion_boxes(const thom::CaseReport& r) {
+  const auto moving = [](const auto& boxes) {
+    return static_cast<std::size_t>(std::count_if(
+        boxes.begin(), boxes.end(), [](const auto& u) { return u.why == thom::Undecided::RootMotion; }));
+  };
+  return moving(r.cusp_undecided) + moving(r.node_undecided) + moving(r.pair_undecided);
+}
+
+void check_claims_on_the_papers_j(const thom::CaseReport& r, const std::vector<reference::Design>& designs) {
+  for (const reference::Design& d : designs) {
+    const reference::Census census = reference::take_census(d, reference::CensusOptions());
+    ASSERT_EQ(census.unresolved_cusp_candidates + census.unresolved_node_candidates, 0) << d.describe();
+    for (const thom::CuspRecord& c : r.cusps)
+      EXPECT_EQ(std::count_if(census.cusps.begin(), census.cusps.end(),
+                              [&](const reference::CuspRoot& k) { return contains_angles(c.unique, k.theta); }),
+                1)
+          << "cusp box " << describe(c.unique) << ", " << d.describe();
+    for (const reference::CuspRoot& k : census.cusps) {
+      const auto in = [&](const thom::Box<2>& b) { return contains_angles(b, k.theta); };
+      const bool covered = std::any_of(r.cusps.begin(), r.cusps.end(), [&](const auto& c) { return in(c.unique); }) ||
+                           std::any_of(r.cusp_undecided.begin(), r.cusp_undecided.end(),
+                                       [&](const auto& u) { return in(u.box); });
+      EXPECT_TRUE(covered) << "a cusp of " << d.describe() << " in no certified and no undecided box";
+    }
+    for (const thom::NodeRecord& n : r.nodes)
+      EXPECT_EQ(std::count_if(census.nodes.begin(), census.nodes.end(),
+                              [&](const reference::NodeRoot& k) {
+                                return (contains_angles(n.first, k.first) && contains_angles(n.second, k.second)) ||
+                                       (contains_angles(n.first, k.second) && contains_angles(n.second, k.first));
+                              }),
+                1)
+          << "node boxes " << describe(n.first) << " & " << describe(n.second) << ", " << d.describe();
+    if (r.cusps_proved()) {
+      EXPECT_EQ(census.cusps.size(), r.cusps.size()) << d.describe();
+    }
+    if (r.nodes_proved()) {
+      EXPECT_EQ(census.nodes.size(), r.nodes.size()) << d.describe();
+    }
+  }
+}
+
+void print_summary(const std::string& what, const thom::CaseReport& r, double seconds) {
+  std::cout << what << ": " << r.cusps.size() << " cusps and " << r.nodes.size() << " nodes certified, "
+            << r.cusp_undecided.size() << " + " << r.node_undecided.size() << " + " << r.pair_undecided.size()
+            << " undecided (" << root_motion_boxes(r) << " for root motion), " << r.cusp_stats.boxes << " + "
+            << r.node_stats.boxes << " boxes, " << seconds << " s" << std::endl;
+}
+
+TEST_P(ToleranceBoxes, WithThePapersJTheSearchEndsAndWhatItCertifiesHolds) {
+  const ToleranceBox& t = GetParam();
+  const thom::Parameters box = box_of(t.nominal);
+  double seconds = 0.0;
+  const thom::CaseReport r = run_case(box, paper_settings(1e-4, true), &seconds);
+  print_summary(std::string("box ") + t.name + ", paper's J", r, seconds);
+  EXPECT_LT(r.cusp_stats.boxes + r.node_stats.boxes, 200000u);
+  EXPECT_GT(root_motion_boxes(r), 0u);
+  check_claims_on_the_papers_j(r, designs_in(t, box));
+}
+
+// Case e with d3 alone ±0.005 (the box that never ended): some roots move little enough
+// to be certified for the whole box, and they must hold at its ends and inside.
+TEST(ToleranceBoxOnThePapersJ, CaseEWithD3AloneEndsAndItsCertifiedRootsHold) {
+  reference::Design nominal = paper_design("1.5", "0.7", "0.5", "0");
+  thom::Parameters box = parameters_of(nominal);
+  box.d3 = decimal_hull("1.495", "1.505");
+  double seconds = 0.0;
+  const thom::CaseReport r = run_case(box, paper_settings(1e-4, true), &seconds);
+  print_summary("case e, d3 in [1.495, 1.505], paper's J", r, seconds);
+  EXPECT_LT(r.cusp_stats.boxes + r.node_stats.boxes, 200000u);
+  EXPECT_GT(root_motion_boxes(r), 0u);
+  EXPECT_GT(r.cusps.size() + r.nodes.size(), 0u) << "nothing certified: the checks below would be empty";
+  std::vector<reference::Design> designs;
+  for (const char* d3 : {"1.495", "1.4975", "1.5", "1.5031", "1.505"}) {
+    reference::Design d = nominal;
+    d.d3 = d3;
+    designs.push_back(d);
+  }
+  check_claims_on_the_papers_j(r, designs);
 }
 
 // Four wide parameters across a change of the cusp count (the oracle's counts differ

@@ -226,7 +226,7 @@ def test_item2_sigterm_and_memory_during_setup(work):
 
     # Parameter boxes that made find_internal_motion split theta3 down to 1e-12 for ever
     # (4 GB, SIGTERM ignored): refused at once now (d4 must be > 0) or, when accepted,
-    # stopped by SIGTERM within a second.
+    # stopped by SIGTERM within a second (or ended by itself).
     for value in ("[-1, 1]", "[-1e300, 1e300]", "[1e-300, 1e6]", "[0.2, 1e6]"):
         cfg = write(os.path.join(work, "box.cfg"), case_text("f", {"d4": f"d4 = {value}"}))
         out = os.path.join(work, "box.h5")
@@ -235,8 +235,11 @@ def test_item2_sigterm_and_memory_during_setup(work):
         memory = rss_mb(proc.pid)
         if proc.poll() is None:
             code, seconds, _ = stop(proc)
-            print(f"d4 = {value}: {memory:.0f} MB, ended {seconds:.2f} s after SIGTERM")
-            assert code == 128 + signal.SIGTERM and seconds < STOP_SECONDS, (value, code, seconds)
+            print(f"d4 = {value}: {memory:.0f} MB, ended {seconds:.2f} s after SIGTERM with status {code}")
+            # [1e-300, 1e6] is answered in about a second ("not searched"): SIGTERM may come
+            # while its result is written, and then the job ends complete.
+            done = code == 0 and status_of(out) == "complete"
+            assert (code == 128 + signal.SIGTERM or done) and seconds < STOP_SECONDS, (value, code, seconds)
             assert memory < 500, (value, memory)
         else:
             proc.communicate()
