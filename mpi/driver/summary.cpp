@@ -61,6 +61,10 @@ void print_case(std::ostream& out, const RunRecord& run, const CellState& c) {
       out << "  n" << i + 1 << "  " << point(r.nodes[i].first) << " & " << point(r.nodes[i].second) << "   "
           << image(r.nodes[i].workspace) << node_access_tag(c, i) << "\n";
   }
+  if (const std::size_t moving = r.root_motion_boxes())
+    out << "undecided: " << moving << " box(es) narrower than their root's motion over the parameter box (no box that\n"
+           "  small holds it for every robot); J the whole torus (theta2 = theta3 = [-3.14159265358979324,\n"
+           "  3.14159265358979324]) lets continuation try to prove counts for the whole box instead\n";
   print_collision(out, c);
   (void)run;
 }

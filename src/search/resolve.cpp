@@ -13,6 +13,15 @@
 
 namespace thom {
 
+std::size_t CaseReport::root_motion_boxes() const {
+  std::size_t n = 0;
+  const auto count = [&](const auto& boxes) {
+    for (const auto& u : boxes) n += u.why == Undecided::RootMotion;
+  };
+  count(cusp_undecided), count(node_undecided), count(pair_undecided);
+  return n;
+}
+
 void CaseCollector::add(const ItemResult& r) {
   if (r.kind == SearchKind::Cusp || r.kind == SearchKind::CuspContinuation) {
     cusps.insert(cusps.end(), r.cusps.begin(), r.cusps.end());

@@ -35,6 +35,8 @@ struct CaseReport {
   bool nodes_proved() const {
     return nodes_searched && !given_up && node_undecided.empty() && pair_undecided.empty();
   }
+  /// Undecided boxes narrower than their root's motion (Undecided::RootMotion).
+  std::size_t root_motion_boxes() const;
 };
 
 /// The raw results of one case's items as they arrive (plain data, so a checkpoint can

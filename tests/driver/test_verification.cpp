@@ -336,4 +336,29 @@ TEST(JobStateVerification, ADisagreementIsLoudAndExitsWithThree) {
   EXPECT_EQ(exit_status(run), 3);
 }
 
+// A tolerance box on the paper's J (a border: no continuation) leaves boxes narrower than
+// their roots' motion undecided (Undecided::RootMotion); the summary says how many and
+// what would prove the counts. The same box on the torus is proved: no such line.
+TEST(Summary, NamesTheBoxesNarrowerThanTheirRootsMotion) {
+  const std::string robot = "[manipulator]\nd2 = 1\nd3 = [1.495, 1.505]\nd4 = 0.7\nr2 = 0.5\n[search]\nnodes = no\n";
+  const RunRecord papers = finished(parse_config("tol.cfg", robot));
+  ASSERT_EQ(papers.cells.size(), 1u);
+  const CaseReport& r = papers.cells[0].report;
+  std::size_t moving = 0;  // counted here, not by CaseReport::root_motion_boxes, which the summary uses
+  for (const auto& u : r.cusp_undecided) moving += u.why == Undecided::RootMotion;
+  ASSERT_GT(moving, 0u);
+  std::ostringstream out;
+  print_summary(out, papers, "out.h5");
+  EXPECT_NE(out.str().find("undecided: " + std::to_string(moving) + " box(es) narrower than their root's motion"),
+            std::string::npos)
+      << out.str();
+  const RunRecord torus = finished(parse_config(
+      "torus.cfg", robot + "theta2 = [-3.14159265358979324, 3.14159265358979324]\n"
+                           "theta3 = [-3.14159265358979324, 3.14159265358979324]\n"));
+  ASSERT_TRUE(torus.cells[0].report.cusps_proved());
+  std::ostringstream quiet;
+  print_summary(quiet, torus, "out.h5");
+  EXPECT_EQ(quiet.str().find("narrower than their root's motion"), std::string::npos) << quiet.str();
+}
+
 }  // namespace

@@ -123,14 +123,6 @@ TEST_P(ToleranceBoxes, BothCountsProvedForEveryRobotAndTheOracleAgrees) {
 // hold for every robot checked: each certified box holds exactly one root of the robot,
 // each of the robot's cusps lies in a certified or an undecided box, and a count claimed
 // proved is the oracle's.
-std::size_t root_motion_boxes(const thom::CaseReport& r) {
-  const auto moving = [](const auto& boxes) {
-    return static_cast<std::size_t>(std::count_if(
-        boxes.begin(), boxes.end(), [](const auto& u) { return u.why == thom::Undecided::RootMotion; }));
-  };
-  return moving(r.cusp_undecided) + moving(r.node_undecided) + moving(r.pair_undecided);
-}
-
 void check_claims_on_the_papers_j(const thom::CaseReport& r, const std::vector<reference::Design>& designs) {
   for (const reference::Design& d : designs) {
     const reference::Census census = reference::take_census(d, reference::CensusOptions());
@@ -167,7 +159,7 @@ void check_claims_on_the_papers_j(const thom::CaseReport& r, const std::vector<r
 void print_summary(const std::string& what, const thom::CaseReport& r, double seconds) {
   std::cout << what << ": " << r.cusps.size() << " cusps and " << r.nodes.size() << " nodes certified, "
             << r.cusp_undecided.size() << " + " << r.node_undecided.size() << " + " << r.pair_undecided.size()
-            << " undecided (" << root_motion_boxes(r) << " for root motion), " << r.cusp_stats.boxes << " + "
+            << " undecided (" << r.root_motion_boxes() << " for root motion), " << r.cusp_stats.boxes << " + "
             << r.node_stats.boxes << " boxes, " << seconds << " s" << std::endl;
 }
 
@@ -178,7 +170,7 @@ TEST_P(ToleranceBoxes, WithThePapersJTheSearchEndsAndWhatItCertifiesHolds) {
   const thom::CaseReport r = run_case(box, paper_settings(1e-4, true), &seconds);
   print_summary(std::string("box ") + t.name + ", paper's J", r, seconds);
   EXPECT_LT(r.cusp_stats.boxes + r.node_stats.boxes, 200000u);
-  EXPECT_GT(root_motion_boxes(r), 0u);
+  EXPECT_GT(r.root_motion_boxes(), 0u);
   check_claims_on_the_papers_j(r, designs_in(t, box));
 }
 
@@ -192,7 +184,7 @@ TEST(ToleranceBoxOnThePapersJ, CaseEWithD3AloneEndsAndItsCertifiedRootsHold) {
   const thom::CaseReport r = run_case(box, paper_settings(1e-4, true), &seconds);
   print_summary("case e, d3 in [1.495, 1.505], paper's J", r, seconds);
   EXPECT_LT(r.cusp_stats.boxes + r.node_stats.boxes, 200000u);
-  EXPECT_GT(root_motion_boxes(r), 0u);
+  EXPECT_GT(r.root_motion_boxes(), 0u);
   EXPECT_GT(r.cusps.size() + r.nodes.size(), 0u) << "nothing certified: the checks below would be empty";
   std::vector<reference::Design> designs;
   for (const char* d3 : {"1.495", "1.4975", "1.5", "1.5031", "1.505"}) {
