@@ -27,5 +27,7 @@ if(TARGET thom_driver)
   target_include_directories(test_solver_chart_cells PRIVATE ${PROJECT_SOURCE_DIR}/tests/driver)
 endif()
 # Tolerance boxes around cases a, b, e (±0.005 on d2, d3, d4, r2): both counts proved by
-# continuation, against the oracle at corners, centre and interior designs.
-thom_add_gtest(test_solver_tolerance_boxes SOURCES test_tolerance_boxes.cpp LIBS thom_solver_checks)
+# continuation, against the oracle at corners, centre and interior designs; on the paper's
+# J the searches must end (they once ran without end: the timeout fails them) and what they
+# certify must hold.
+thom_add_gtest(test_solver_tolerance_boxes SOURCES test_tolerance_boxes.cpp LIBS thom_solver_checks TIMEOUT 300)
