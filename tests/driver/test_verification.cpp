@@ -1,9 +1,11 @@
 // [sweep] verify = N: the verdict of a design against its cell, the designs drawn in a
 // cell, their settings, and JobState giving every proved cell N verification cells that
-// are no sweep cells, the same whatever the order items complete in, and across a resume.
+// are no sweep cells, the same whatever the order items complete in, and across a resume;
+// and what the summary says of undecided boxes and of a sweep on a J with a border.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <bit>
 #include <cfenv>
 #include <filesystem>
@@ -359,6 +361,29 @@ TEST(Summary, NamesTheBoxesNarrowerThanTheirRootsMotion) {
   std::ostringstream quiet;
   print_summary(quiet, torus, "out.h5");
   EXPECT_EQ(quiet.str().find("narrower than their root's motion"), std::string::npos) << quiet.str();
+}
+
+// A sweep on the paper's J (a border) whose cells are not proved says what would prove
+// counts over cells; the same sweep on the torus does not.
+TEST(Summary, ASweepOnAJWithABorderSaysContinuationNeedsTheTorus) {
+  const std::string sweep = "[manipulator]\nd2 = 1\nr2 = 0.5\nr3 = 0\n[search]\ncusp_precision = 1e-2\n"
+                            "[sweep]\nd3 = [1, 2] / 2\nd4 = [0.3, 0.6] / 1\ncell_budget = 200000\n";
+  const RunRecord papers = finished(parse_config("border.cfg", sweep));
+  std::size_t unproved = 0;
+  for (const CellState& c : papers.cells) unproved += c.status != CellStatus::Proved;
+  ASSERT_GT(unproved, 0u);
+  std::ostringstream out;
+  print_summary(out, papers, "out.h5");
+  EXPECT_NE(out.str().find("J has a border"), std::string::npos) << out.str();
+  const RunRecord on_torus = finished(parse_config("torus.cfg", sweep + "[search]\n"
+                                                   "theta2 = [-3.14159265358979324, 3.14159265358979324]\n"
+                                                   "theta3 = [-3.14159265358979324, 3.14159265358979324]\n"));
+  ASSERT_TRUE(std::any_of(on_torus.cells.begin(), on_torus.cells.end(),
+                          [](const CellState& c) { return c.status != CellStatus::Proved; }))
+      << "every cell proved on the torus: the hint would be left out for that reason alone";
+  std::ostringstream torus;
+  print_summary(torus, on_torus, "out.h5");
+  EXPECT_EQ(torus.str().find("J has a border"), std::string::npos) << torus.str();
 }
 
 }  // namespace
