@@ -45,12 +45,16 @@ def session_pids(sid):
     return pids
 
 
-def signal_job(proc, sig):
-    for pid in session_pids(proc.pid):
+def send(pids, sig):
+    for pid in pids:
         try:
             os.kill(pid, sig)
         except ProcessLookupError:
             pass
+
+
+def signal_job(proc, sig):
+    send(session_pids(proc.pid), sig)
 
 
 def hold(proc, timeout=5):
@@ -63,11 +67,7 @@ def hold(proc, timeout=5):
             return
         if time.time() > deadline:
             raise TestFailure(f"processes of the job not stopped {timeout} s after SIGSTOP (pid, state): {running}")
-        for pid, _ in running:
-            try:
-                os.kill(pid, signal.SIGSTOP)
-            except ProcessLookupError:
-                pass
+        send([pid for pid, _ in running], signal.SIGSTOP)
         time.sleep(0.0005)
 
 
@@ -88,11 +88,7 @@ def kill_job(proc, timeout=20):
     deadline = time.time() + timeout
     while True:
         pids = session_pids(proc.pid)
-        for pid in pids:
-            try:
-                os.kill(pid, signal.SIGKILL)
-            except ProcessLookupError:
-                pass
+        send(pids, signal.SIGKILL)
         proc.poll()
         if not pids:
             proc.wait()
