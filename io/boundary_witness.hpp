@@ -35,6 +35,17 @@ struct BoundaryRecord {
   std::int32_t proved = 0, drawn = 0;    // witnesses fully proved, witnesses finished
 };
 
+/// The record of one boundary leaf `cell` (index in the run) from its finished witnesses;
+/// `open`: some of its witnesses are still running.
+BoundaryRecord judge_boundary(const CellState& leaf, std::int32_t cell, const std::vector<const VerifyRecord*>& witnesses,
+                              bool open);
+
+/// The leaf's witnesses left it unexplained: none certifies it, and it does not reach the
+/// onset (SameClass or TooFewProved).
+inline bool unexplained(const BoundaryRecord& b) {
+  return b.verdict == BoundaryVerdict::SameClass || b.verdict == BoundaryVerdict::TooFewProved;
+}
+
 /// One record per complete boundary leaf of a sweep with witnesses (in cell order); the
 /// first two samples of different classes, in sample order; without them, Onset when
 /// the leaf reaches the onset of internal motion.

@@ -54,7 +54,7 @@ std::string home_of(const std::string& key) {
   if (listed(kSearchKeys, key)) return "search";
   if (listed(kOutputKeys, key)) return "output";
   if (key == "refine_depth" || key == "verify" || key == "witnesses" || key == "give_up" || key == "cell_budget" ||
-      key == "leaf_precision")
+      key == "leaf_precision" || key == "retry_precision" || key == "retry_budget")
     return "sweep";
   return "";
 }
@@ -161,6 +161,14 @@ void read_sweep(JobConfig& c, const ConfigSite& at, const std::string& v) {
     c.sweep.leaf_precision = read_positive(at, v);
     return;
   }
+  if (at.key == "retry_precision") {
+    c.sweep.retry_precision = read_positive(at, v);
+    return;
+  }
+  if (at.key == "retry_budget") {
+    c.sweep.retry_budget = static_cast<std::uint64_t>(read_integer(at, v, 0));
+    return;
+  }
   if (at.key == "witnesses") {
     c.witnesses = read_integer(at, v, 0);
     if (c.witnesses > kMaxVerify)
@@ -216,12 +224,19 @@ void check_together(const JobConfig& c, const std::string& path, const std::map<
   }
   too_coarse("search.cusp_precision", c.search.cusp_precision, joint, "the joint box");
   too_coarse("search.node_precision", c.search.node_precision, joint, "the joint box");
-  if (c.sweep.leaf_precision > c.search.cusp_precision) {
-    const auto [l, k] = line("sweep.leaf_precision", "sweep.leaf_precision");
-    char buf[160];
-    std::snprintf(buf, sizeof buf, "%.6g is coarser than search.cusp_precision (%.6g): the last depth's cells are searched finer, not coarser",
-                  c.sweep.leaf_precision, c.search.cusp_precision);
-    throw ConfigError(path, l, k, buf);
+  for (const auto& [key, precision] : {std::pair{"sweep.leaf_precision", c.sweep.leaf_precision},
+                                       std::pair{"sweep.retry_precision", c.sweep.retry_precision}})
+    if (precision > c.search.cusp_precision) {
+      const auto [l, k] = line(key, key);
+      char buf[160];
+      std::snprintf(buf, sizeof buf, "%.6g is coarser than search.cusp_precision (%.6g): the last depth's cells are searched finer, not coarser",
+                    precision, c.search.cusp_precision);
+      throw ConfigError(path, l, k, buf);
+    }
+  if (c.sweep.retry_precision > 0.0 && c.witnesses == 0) {
+    const auto [l, k] = line("sweep.retry_precision", "sweep.retry_precision");
+    throw ConfigError(path, l, k,
+                      "a leaf is searched again when its witnesses do not certify it: retry_precision needs witnesses >= 1");
   }
   if (c.search.band_width > 0.0) too_coarse("search.band_width", c.search.band_width, w3, "the theta3 range");
   if (c.singular_set_precision > 0.0)

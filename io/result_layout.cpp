@@ -132,6 +132,7 @@ void CellColumns::add(const CellState& c) {
   put_value(cusps_without_ball_root, c.report.cusps_without_ball_root);
   put_value(status, static_cast<int>(c.status));
   put_value(complete, c.complete ? 1 : 0);
+  put_value(retried, c.retried ? 1 : 0);
   auto code = [&](bool searched_, bool at_centre) -> std::int8_t {
     if (!searched_) return c.report.straddling ? 4 : 0;
     return c.report.given_up ? 3 : at_centre ? 2 : 1;
@@ -158,6 +159,7 @@ CellState CellColumns::at(std::size_t i) const {
   if (s < 0 || s > 3) throw h5::LayoutError("'/cells/status' holds an unknown status " + std::to_string(s));
   c.status = static_cast<CellStatus>(s);
   c.complete = complete.values[i] != 0;
+  c.retried = retried.values[i] != 0;
   for (const int k : {0, 1})
     if (searched.row(i)[k] < 0 || searched.row(i)[k] > 4)
       throw h5::LayoutError("'/cells/searched' holds an unknown code " + std::to_string(searched.row(i)[k]));
@@ -200,6 +202,7 @@ void SweepColumns::add(const CellState& c) {
   put_value(depth, c.depth);
   put_value(internal_motion, c.internal_motion.lines.empty() ? 0 : c.internal_motion.everywhere() ? 1 : 2);
   put_value(cusp_proof, c.report.cusps_at_centre ? 1 : 0);
+  put_value(retried, c.retried ? 1 : 0);
   put_value(status, static_cast<int>(c.status));
 }
 

@@ -21,6 +21,8 @@ inline constexpr const char* kFormatName = "thom-2";
 inline constexpr const char* kParameterNames = "d2,d3,d4,r2,r3,beta2,beta3";
 inline constexpr const char* kReasonMeaning = "0 at precision, 1 degenerate root, 2 on a border, 3 count may change in the cell, 4 internal motion, 5 at the floor, 6 root motion";
 inline constexpr const char* kStatusMeaning = "0 proved, 1 boundary, 2 undecided, 3 refined";
+inline constexpr const char* kRetriedMeaning =
+    "1: a leaf its witnesses left unexplained, searched a second time ([sweep] retry_precision); 0 otherwise";
 inline constexpr const char* kCuspProofMeaning =
     "0 cusp boxes hold for the whole cell, 1 count by continuation: cusp boxes of the cell centre";
 inline constexpr const char* kBallCoordinates = "m2,m3,r,phi";
@@ -213,7 +215,7 @@ struct SingularSetColumns : Columns<SingularSetColumns> {
 struct CellColumns : Columns<CellColumns> {
   Table<double> params{{kParamCount, 2}}, seconds, search_seconds{{2}};  // search: (cusp, node)
   Table<std::int32_t> parent, depth, ball_roots_at_cusps, cusps_without_ball_root;
-  Table<std::int8_t> status, complete, searched{{2}}, role;
+  Table<std::int8_t> status, complete, searched{{2}}, role, retried;
   Table<std::int32_t> verifies, sample;  // verification cells: the cell verified, the design's index
   Table<std::uint64_t> cusp_stats{{6}}, node_stats{{6}};
   template <class S, class V>
@@ -225,6 +227,7 @@ struct CellColumns : Columns<CellColumns> {
     v("/ball_roots_at_cusps", s.ball_roots_at_cusps), v("/cusps_without_ball_root", s.cusps_without_ball_root);
     v("/status", s.status, {{"meaning", kStatusMeaning}});
     v("/complete", s.complete);
+    v("/retried", s.retried, {{"meaning", kRetriedMeaning}});
     v("/searched", s.searched,
       {{"columns", "cusps,nodes"},
        {"meaning",
@@ -247,7 +250,7 @@ struct CellColumns : Columns<CellColumns> {
 struct SweepColumns : Columns<SweepColumns> {
   Table<double> params, full_params{{kParamCount, 2}}, seconds;
   Table<std::int32_t> cusps, nodes, parent, depth;
-  Table<std::int8_t> internal_motion, status, cusp_proof;
+  Table<std::int8_t> internal_motion, status, cusp_proof, retried;
   std::vector<int> swept;  // indices into Parameters::kNames
   template <class S, class V>
   static void visit(S& s, V&& v) {
@@ -257,6 +260,7 @@ struct SweepColumns : Columns<SweepColumns> {
     v("/depth", s.depth), v("/internal_motion", s.internal_motion);
     v("/status", s.status, {{"meaning", kStatusMeaning}});
     v("/cusp_proof", s.cusp_proof, {{"meaning", kCuspProofMeaning}});
+    v("/retried", s.retried, {{"meaning", kRetriedMeaning}});
   }
 
   explicit SweepColumns(std::vector<int> swept_parameters);

@@ -110,7 +110,8 @@ class Reader {
     for (std::size_t i = 0; i < witness.size(); ++i) {
       run_.verified.push_back(witness.at(i, CellRole::Witness));
       const CellState& c = sweep_cell(run_.verified.back().cell, "/witness/cell");
-      if (c.status != CellStatus::Boundary)
+      const bool searched_again = c.retried && !c.complete;  // its witnesses left it unexplained
+      if (c.status != CellStatus::Boundary && !searched_again)
         throw h5::LayoutError("'/witness/cell': cell " + std::to_string(run_.verified.back().cell) + " is no boundary leaf");
     }
   }

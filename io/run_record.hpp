@@ -44,6 +44,7 @@ struct CellState {
   std::int32_t depth = 0;
   CellStatus status = CellStatus::Undecided;
   bool complete = false;    // all its items are done and `report` is resolved
+  bool retried = false;     // a leaf its witnesses left unexplained, searched again (or being)
   CaseCollector collected;  // raw item results (kept in checkpoints until complete)
   CaseReport report;        // valid when complete
   InternalMotion internal_motion;

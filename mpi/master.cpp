@@ -250,7 +250,8 @@ void Master::send_batch(int i, std::size_t units) {
     w.sent.push_back(Sent{u.kind, u.item.id, u.cell, u.items});
     work.units.push_back(protocol::UnitOrder{std::move(u), job_.cell_params(w.sent.back().cell),
                                              job_.cell_role(w.sent.back().cell),
-                                             job_.cell_depth(w.sent.back().cell)});
+                                             job_.cell_depth(w.sent.back().cell),
+                                             job_.cell_retried(w.sent.back().cell)});
   }
   if (work.units.empty()) return;
   sends_.push_back(world_.isend(i, protocol::kWork, work));

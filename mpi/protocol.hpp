@@ -40,8 +40,9 @@ struct UnitOrder {
   Parameters params;                // the cell's parameter box
   CellRole role = CellRole::Sweep;  // a verification design is searched with its own settings
   int depth = 0;                    // the cell's refinement depth (leaf_precision at the last)
+  bool retried = false;             // a leaf searched again (retry_precision)
   template <class Ar>
-  void serialize(Ar& ar, unsigned) { ar & unit & params & role & depth; }
+  void serialize(Ar& ar, unsigned) { ar & unit & params & role & depth & retried; }
 };
 
 /// A batch: the worker runs the units in order.

@@ -30,16 +30,18 @@ constexpr double kHoldSeconds = 1.0;
 class AnalysisCache {
  public:
   explicit AnalysisCache(const JobConfig& c) : config_(c) {}
-  const CaseAnalysis& get(int cell, const Parameters& p, CellRole role, int depth) {
-    auto it = cache_.find(cell);
+  // A leaf searched again has other settings than its first search: (cell, retried).
+  const CaseAnalysis& get(int cell, const Parameters& p, CellRole role, int depth, bool retried) {
+    const std::pair key{cell, retried};
+    auto it = cache_.find(key);
     if (it != cache_.end()) return *it->second;
     if (cache_.size() >= 8) cache_.erase(cache_.begin());
-    return *(cache_[cell] = std::make_unique<CaseAnalysis>(p, cell_settings(config_, role, depth)));
+    return *(cache_[key] = std::make_unique<CaseAnalysis>(p, cell_settings(config_, role, depth, retried)));
   }
 
  private:
   JobConfig config_;
-  std::map<int, std::unique_ptr<CaseAnalysis>> cache_;
+  std::map<std::pair<int, bool>, std::unique_ptr<CaseAnalysis>> cache_;
 };
 
 class WorkerRank {
@@ -149,7 +151,7 @@ class WorkerRank {
     if (synthetic_.enabled) return run_synthetic(order);
     protocol::Outcome o;
     o.kind = order.unit.kind;
-    const CaseAnalysis& a = cache_.get(order.unit.cell, order.params, order.role, order.depth);
+    const CaseAnalysis& a = cache_.get(order.unit.cell, order.params, order.role, order.depth, order.retried);
     last_progress_ = steady_seconds();
     if (order.unit.kind == Unit::Kind::Item) {
       ItemRun run(a, order.unit.item, config_.item_budget);

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include "io/boundary_witness.hpp"
 #include "mpi/driver/cell_order.hpp"
 #include "mpi/driver/verification.hpp"
 #include "search/cancel.hpp"
@@ -47,6 +48,8 @@ JobState::JobState(const JobConfig& config, RunRecord resumed)
     c.state = std::move(s);
     cells_.push_back(std::move(c));
   }
+  for (const VerifyRecord& v : verified_)
+    if (v.role == CellRole::Witness) ++cells_.at(v.cell).witnesses_done;
   for (WorkItem& w : resumed.outstanding) {
     if (w.cell < 0 || w.cell >= static_cast<std::int32_t>(cells_.size()) || cells_[w.cell].state.complete)
       throw std::runtime_error("checkpoint: an outstanding item refers to no open cell");
@@ -90,7 +93,7 @@ void JobState::add_cell(const Parameters& p, std::int32_t parent, std::int32_t d
 
 CaseAnalysis& JobState::analysis(int cell) {
   Cell& c = cells_.at(cell);
-  if (!c.analysis) c.analysis = std::make_unique<CaseAnalysis>(c.state.params, cell_settings(config_, c.state.role, c.state.depth));
+  if (!c.analysis) c.analysis = std::make_unique<CaseAnalysis>(c.state.params, cell_settings(config_, c.state.role, c.state.depth, c.state.retried));
   return *c.analysis;
 }
 
@@ -242,7 +245,7 @@ void JobState::complete_cell(CellOutcome o) {
 
 bool JobState::gives_up(int cell) const {
   const CellState& s = cells_[cell].state;
-  return s.collected.given_up(cell_settings(config_, s.role, s.depth));
+  return s.collected.given_up(cell_settings(config_, s.role, s.depth, s.retried));
 }
 
 void JobState::drop_queued(int cell) {
@@ -271,7 +274,7 @@ void JobState::conclude_cell(int cell, CellResolution resolution, std::optional<
   CellState& s = cells_[cell].state;
   s.report = std::move(resolution.report);
   s.complete = true;
-  s.seconds = s.report.cusp_seconds + s.report.node_seconds;
+  s.seconds = (s.retried ? s.seconds : 0.0) + s.report.cusp_seconds + s.report.node_seconds;  // both searches
   if (collision) {
     s.collision = std::move(*collision);
     s.seconds += s.collision.seconds;
@@ -287,7 +290,8 @@ void JobState::conclude_cell(int cell, CellResolution resolution, std::optional<
   const bool straddles = config_.sweep.active() && s.internal_motion.may_straddle();
   if (fully_proved(s.report) && !straddles) {
     s.status = CellStatus::Proved;
-    if (config_.sweep.active()) add_verification_cells(cell);
+    if (s.retried) witnesses_verify(cell);
+    else if (config_.sweep.active()) add_verification_cells(cell);
   } else if (config_.sweep.active() && s.depth < config_.sweep.refine_depth) {
     s.status = CellStatus::Refined;
     const Parameters parent = s.params;
@@ -300,7 +304,38 @@ void JobState::conclude_cell(int cell, CellResolution resolution, std::optional<
       for (std::size_t c = first; c < cells_.size(); ++c) queue_items(static_cast<int>(c));
   } else {
     s.status = CellStatus::Boundary;
-    if (config_.sweep.active() && s.role == CellRole::Sweep) add_witness_cells(cell);
+    if (config_.sweep.active() && s.role == CellRole::Sweep && !s.retried) add_witness_cells(cell);
+  }
+}
+
+void JobState::search_again_if_unexplained(int leaf) {
+  Cell& c = cells_[leaf];
+  CellState& s = c.state;
+  if (config_.sweep.retry_precision <= 0.0 || s.retried || s.status != CellStatus::Boundary) return;
+  std::vector<const VerifyRecord*> witnesses;
+  for (const VerifyRecord& v : verified_)
+    if (v.role == CellRole::Witness && v.cell == leaf) witnesses.push_back(&v);
+  if (!unexplained(judge_boundary(s, leaf, witnesses, false))) return;
+  // Open again, as a cell not begun: it goes out whole (take() looks from next_whole_),
+  // and a checkpoint holds it open with its witnesses, to go out again after a resume.
+  s.retried = true;
+  s.complete = false;
+  s.status = CellStatus::Undecided;
+  s.report = CaseReport();
+  s.internal_motion = InternalMotion();
+  s.singular_set.clear();
+  c.queued = false;
+  ++cells_waiting_;
+  next_whole_ = std::min(next_whole_, static_cast<std::size_t>(leaf));
+}
+
+void JobState::witnesses_verify(int leaf) {
+  const SearchCounts counts = counts_of(cells_[leaf].state.report);
+  for (VerifyRecord& v : verified_) {
+    if (v.role != CellRole::Witness || v.cell != leaf) continue;
+    v.role = CellRole::Verification;
+    v.verdict = v.verdict == Verdict::Agrees ? verification_verdict(counts, {v.cusps, v.nodes}, true)
+                                             : Verdict::Inconclusive;
   }
 }
 
@@ -348,6 +383,8 @@ void JobState::conclude_verification(int cell) {
                                           : verification_verdict(counts_of(cells_.at(s.verifies).state.report), counts, proved);
   v.seconds = s.seconds;
   verified_.push_back(v);
+  if (s.role == CellRole::Witness && ++cells_[s.verifies].witnesses_done == config_.witnesses)
+    search_again_if_unexplained(s.verifies);
 }
 
 JobState::Progress JobState::progress() const {

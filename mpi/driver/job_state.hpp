@@ -36,6 +36,7 @@ class JobState {
   const Parameters& cell_params(int cell) const { return cells_.at(cell).state.params; }
   CellRole cell_role(int cell) const { return cells_.at(cell).state.role; }
   int cell_depth(int cell) const { return cells_.at(cell).state.depth; }
+  bool cell_retried(int cell) const { return cells_.at(cell).state.retried; }
   /// Boxes a unit may process before it is cut ([search] item_budget; 0: no budget).
   std::uint64_t item_budget() const { return config_.item_budget; }
 
@@ -103,6 +104,7 @@ class JobState {
     std::uint64_t open_items = 0;  // queued + running
     bool queued = false;           // split into items here (its items were made)
     bool out = false;              // handed out whole, not back yet
+    std::int32_t witnesses_done = 0;  // a boundary leaf: its witnesses finished
   };
   /// Single case: queue cells in order until the queue holds kLowWater items or no cell
   /// is left. A sweep hands its cells out whole instead (whole_cells_), grid cells made
@@ -133,6 +135,12 @@ class JobState {
   /// The verification cells of a cell just proved (queued as the queue runs low).
   void add_verification_cells(int cell);
   void conclude_verification(int cell);
+  /// [sweep] retry_precision: a leaf whose witnesses have all finished and left it
+  /// unexplained is opened again, to go out whole with its second search's settings.
+  void search_again_if_unexplained(int leaf);
+  /// A leaf proved by its second search: its witnesses, designs inside it, become its
+  /// verification designs (compared with its counts).
+  void witnesses_verify(int leaf);
 
   JobConfig config_;
   bool whole_cells_ = false;  // a sweep: cells go out whole

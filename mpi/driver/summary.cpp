@@ -170,6 +170,22 @@ void print_boundaries(std::ostream& out, const RunRecord& run) {
   out << "\n";
 }
 
+// [sweep] retry_precision: leaves left unexplained by their witnesses, searched again.
+void print_retries(std::ostream& out, const RunRecord& run) {
+  int retried = 0, proved = 0, open = 0;
+  for (const CellState& c : run.cells) {
+    if (c.role != CellRole::Sweep || !c.retried) continue;
+    ++retried;
+    proved += c.complete && c.status == CellStatus::Proved ? 1 : 0;
+    open += c.complete ? 0 : 1;
+  }
+  if (retried == 0) return;
+  out << "searched again: " << retried << " leaves their witnesses left unexplained, " << proved
+      << " proved by the second search (their witnesses verify them)";
+  if (open > 0) out << ", " << open << " not finished";
+  out << "\n";
+}
+
 }  // namespace
 
 int exit_status(const RunRecord& run) { return tally_verification(run).disagreements > 0 ? 3 : 0; }
@@ -182,6 +198,7 @@ void print_summary(std::ostream& out, const RunRecord& run, const std::string& o
     if (print_sweep(out, run.cells.data(), run.cells.size()) > 0) print_border_hint(out, run);
     print_verification(out, run);
     print_boundaries(out, run);
+    print_retries(out, run);
   } else if (!run.cells.empty() && run.cells[0].complete)
     print_case(out, run, run.cells[0]);
   char wall[64];

@@ -99,7 +99,7 @@ std::vector<Parameters> witness_designs(const Parameters& cell, const SweepSpec&
   return designs;
 }
 
-SearchSettings cell_settings(const JobConfig& config, CellRole role, int depth) {
+SearchSettings cell_settings(const JobConfig& config, CellRole role, int depth, bool retried) {
   SearchSettings s = config.search;
   // A sweep cell, or a single box of wide parameters (tolerances), that may straddle the
   // onset of internal motion holds robots of two classes: no count holds for all of them,
@@ -113,6 +113,10 @@ SearchSettings cell_settings(const JobConfig& config, CellRole role, int depth) 
   if (role != CellRole::Sweep) s.cusp_precision = std::min(config.search.cusp_precision, kVerifyCuspPrecision);
   if (sweep_cell && depth >= config.sweep.refine_depth && config.sweep.leaf_precision > 0.0)
     s.cusp_precision = config.sweep.leaf_precision;
+  if (sweep_cell && retried) {
+    s.cusp_precision = config.sweep.retry_precision;
+    if (config.sweep.retry_budget > 0) s.give_up_after_boxes = config.sweep.retry_budget;
+  }
   return s;
 }
 

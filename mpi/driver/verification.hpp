@@ -36,8 +36,10 @@ inline constexpr double kWitnessMargin = 0.05;
 /// kVerifyCuspPrecision (a coarse cell precision is for the parameter proofs; a point
 /// search that coarse may leave boxes undecided); for a sweep cell at refine_depth the
 /// cusp precision is [sweep] leaf_precision, if set (such a cell is never refined: its
-/// continuation may cut finer instead). The job's band width is kept.
-SearchSettings cell_settings(const JobConfig& config, CellRole role, int depth);
+/// continuation may cut finer instead). A leaf searched a second time (`retried`: its
+/// witnesses left it unexplained) has [sweep] retry_precision and retry_budget. The job's
+/// band width is kept.
+SearchSettings cell_settings(const JobConfig& config, CellRole role, int depth, bool retried = false);
 inline constexpr double kVerifyCuspPrecision = 1e-4;
 /// The precision of the singular-set covering written for a cell of `role` (0: none;
 /// verification designs have none).

@@ -24,6 +24,12 @@ struct SweepSpec {
   // > 0: the cusp precision of the cells at refine_depth, which are never refined: their
   // continuation may cut boxes finer before it gives up (src/DESIGN.md §Continuation).
   double leaf_precision = 0.0;
+  // > 0: a leaf whose witnesses have all finished without certifying it (unexplained:
+  // its class may well be one) is searched once more, at this cusp precision and within
+  // retry_budget boxes (0: cell_budget), the cost spent only where the witnesses see no
+  // class change (src/DESIGN.md §Continuation, "A second search").
+  double retry_precision = 0.0;
+  std::uint64_t retry_budget = 0;
   bool active() const { return !axes.empty(); }
 };
 

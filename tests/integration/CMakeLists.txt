@@ -29,6 +29,12 @@ add_test(NAME sweep_ranks_leaf
           ${MPIEXEC_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/sweep_ranks_leaf.cfg
           ${CMAKE_CURRENT_BINARY_DIR}/sweep_ranks_leaf)
 set_tests_properties(sweep_ranks_leaf PROPERTIES TIMEOUT 900 LABELS integration)
+# ... and with [sweep] retry_precision: a leaf searched again goes out whole once more
+add_test(NAME sweep_ranks_retry
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/sweep_ranks_test.py $<TARGET_FILE:thom_mpi>
+          ${MPIEXEC_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/sweep_ranks_retry.cfg
+          ${CMAKE_CURRENT_BINARY_DIR}/sweep_ranks_retry)
+set_tests_properties(sweep_ranks_retry PROPERTIES TIMEOUT 900 LABELS integration)
 
 # ---- [search] item_budget: units cut at a small budget give the result of a run without
 # budget, serially and with 1 and 3 workers (a robot where one item dominates, a sweep)

@@ -29,18 +29,23 @@ def run(cmd, log):
         raise jobs.TestFailure(f"{' '.join(cmd)}: exit status {code}; log {log}:\n{open(log).read()[-2000:]}")
 
 
-def teeth(path):
-    """The statuses and counts that make the comparison worth something."""
+def teeth(path, retry):
+    """The statuses and counts that make the comparison worth something; with `retry`
+    ([sweep] retry_precision), leaves searched again, proved and not."""
     with h5py.File(path, "r") as f:
-        status, cusps = f["sweep/status"][:], f["sweep/cusps"][:]
+        status, cusps, retried = f["sweep/status"][:], f["sweep/cusps"][:], f["sweep/retried"][:]
     need = {"a proved cell with cusps": np.any((status == 0) & (cusps > 0)),
             "a proved cell without cusps": np.any((status == 0) & (cusps == 0)),
             "a refined cell": np.any(status == 3),
             "a boundary cell": np.any(status == 1)}
+    if retry:
+        need["leaf proved by its second search"] = np.any((status == 0) & (retried == 1))
+        need["leaf searched again and still a boundary"] = np.any((status == 1) & (retried == 1))
     missing = [k for k, ok in need.items() if not ok]
     if missing:
         raise jobs.TestFailure(f"{path}: the sweep has no {', no '.join(missing)} (status {status}, cusps {cusps})")
-    # [sweep] verify = 2: two designs in every proved cell (none elsewhere), none disagreeing.
+    # [sweep] verify = 2: two designs in every proved cell (none elsewhere), none disagreeing
+    # (a leaf proved by its second search: its 2 witnesses instead, with witnesses = 2).
     problems = compare_results.verification_problems(path, 2 * int(np.sum(status == 0)))
     with h5py.File(path, "r") as f:
         cell = f["verify/cell"][()]
@@ -60,7 +65,8 @@ def main():
     try:
         serial = os.path.join(workdir, "serial.h5")
         run([thom, cfg, "-o", serial, "--quiet"], serial + ".log")
-        teeth(serial)
+        with open(cfg) as f:
+            teeth(serial, "retry_precision" in f.read())
         outs = [serial]
         for ranks in (1, 2, 4):
             out = os.path.join(workdir, f"np{ranks}.h5")

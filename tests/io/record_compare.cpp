@@ -103,6 +103,7 @@ void same_cell(const CellState& a, const CellState& b, const Path& at) {
   EXPECT_EQ(a.depth, b.depth) << at;
   EXPECT_EQ(static_cast<int>(a.status), static_cast<int>(b.status)) << at;
   EXPECT_EQ(a.complete, b.complete) << at;
+  EXPECT_EQ(a.retried, b.retried) << at;
   same_collector(a.collected, b.collected, at + ".collected");
   same_report(a.report, b.report, at + ".report");
   same_list(a.internal_motion.lines, b.internal_motion.lines, at + ".internal_motion.lines", same_interval);

@@ -337,6 +337,28 @@ TEST(JobConfigError, BadLeafPrecision) {
   expect_error(kManipulator + "[search]\nleaf_precision = 1e-5\n", 7, "leaf_precision", "it belongs in [sweep]");
 }
 
+TEST(JobConfig, RetryPrecisionAndBudget) {
+  const JobConfig plain = parse(kManipulator);
+  EXPECT_EQ(plain.sweep.retry_precision, 0.0);  // no second search
+  EXPECT_EQ(plain.sweep.retry_budget, 0u);
+  const JobConfig c = parse(kManipulator + "[search]\ncusp_precision = 1e-3\n[sweep]\nwitnesses = 4\n"
+                            "retry_precision = 2.5e-4\nretry_budget = 1000000\n");
+  EXPECT_EQ(c.sweep.retry_precision, 2.5e-4);
+  EXPECT_EQ(c.sweep.retry_budget, 1000000u);
+}
+
+TEST(JobConfigError, BadRetryPrecisionOrBudget) {
+  const std::string w = kManipulator + "[sweep]\nwitnesses = 2\n";  // line 7: witnesses
+  expect_error(w + "retry_precision = 0\n", 8, "retry_precision", "must be positive");
+  expect_error(w + "retry_precision = x\n", 8, "retry_precision", "bad number");
+  expect_error(w + "retry_precision = 1e-3\n", 8, "retry_precision", "coarser than search.cusp_precision");
+  // Witnesses decide which leaves are searched again: none, no second search to decide.
+  expect_error(kManipulator + "[sweep]\nretry_precision = 1e-5\n", 7, "retry_precision", "needs witnesses >= 1");
+  expect_error(kManipulator + "[search]\nretry_precision = 1e-5\n", 7, "retry_precision", "it belongs in [sweep]");
+  expect_error(w + "retry_budget = -5\n", 8, "retry_budget", "at least 0");
+  expect_error(w + "retry_budget = 1e6\n", 8, "retry_budget", "expected a whole number");
+}
+
 TEST(JobConfig, Floor) {
   EXPECT_EQ(parse(kManipulator).search.floor, 1e-12);
   EXPECT_EQ(parse(kManipulator + "[search]\nfloor = 1e-9\n").search.floor, 1e-9);

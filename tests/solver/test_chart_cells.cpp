@@ -10,7 +10,8 @@
 //    each witness (counts and internal motion), so the two designs really differ.
 // 3. A single tolerance box across the onset of internal motion holds two classes: it
 //    is not searched, and says so; one where every robot has the lines is searched.
-// 4. A leaf next to a class change, proved at [sweep] leaf_precision.
+// 4. A leaf next to a class change, proved at [sweep] leaf_precision, or by a second
+//    search once its witnesses leave it unexplained ([sweep] retry_precision).
 // 5. Cells of the whole classification, r2 wide too: (d3, d4, r2) are all coordinates of
 //    the continuation boxes (src/search/swept.hpp); the oracle must find the counts at
 //    the cell's 8 corners and at random designs inside it.
@@ -257,6 +258,35 @@ TEST(LeafPrecision, ALeafNextToAClassChangeIsProvedAtTheLeafPrecision) {
   const reference::Census across = reference::take_census(design(1.18, 3.347), torus_census());
   ASSERT_EQ(across.unresolved_cusp_candidates, 0);
   EXPECT_NE(across.cusps.size(), s.report.cusps.size()) << "no class change next to the leaf";
+}
+
+// The same leaf with 4 witnesses: at 1e-3 it is unexplained (its witnesses agree);
+// [sweep] retry_precision 2.5e-4 searches it again, proves it, and its witnesses become
+// its verification designs. The oracle finds its counts at its corners and inside, and
+// at each witness design.
+TEST(SecondSearch, ALeafItsWitnessesLeaveUnexplainedIsProvedByItsSecondSearch) {
+  const std::string text =
+      sweep_text("[1.1975, 1.22125] / 1", "[3.335, 3.35875] / 1", true, 0, 4, "1e-3");
+  const thom::RunRecord first = thom::drive::finished(thom::parse_config("first.cfg", text));
+  const std::vector<thom::BoundaryRecord> b = thom::certify_boundaries(first);
+  ASSERT_EQ(b.size(), 1u);
+  EXPECT_EQ(b[0].verdict, thom::BoundaryVerdict::SameClass);
+
+  const thom::RunRecord again = thom::drive::finished(thom::parse_config("again.cfg", text + "retry_precision = 2.5e-4\n"));
+  const thom::CellState& s = again.cells[0];
+  ASSERT_EQ(s.status, thom::CellStatus::Proved);
+  EXPECT_TRUE(s.retried);
+  EXPECT_TRUE(thom::certify_boundaries(again).empty());
+  expect_the_oracles_counts(s, "retry_precision", 2);
+  ASSERT_EQ(again.verified.size(), 4u);
+  for (const thom::VerifyRecord& v : again.verified) {
+    EXPECT_EQ(v.role, thom::CellRole::Verification);
+    EXPECT_EQ(v.verdict, thom::Verdict::Agrees);
+    const reference::Census census = reference::take_census(design(thom::lo(v.design.d3), thom::lo(v.design.d4)), torus_census());
+    ASSERT_EQ(census.unresolved_cusp_candidates + census.unresolved_node_candidates, 0);
+    EXPECT_EQ(static_cast<std::int32_t>(census.cusps.size()), v.cusps);
+    EXPECT_EQ(static_cast<std::int32_t>(census.nodes.size()), v.nodes);
+  }
 }
 
 // Both one-cell runs proved, with the same cusp and node boxes and counts.
