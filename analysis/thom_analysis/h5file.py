@@ -188,6 +188,10 @@ def _read_sweep(path, f):
         raise ThomFileError(path, f"attribute names of /sweep/params ('{names}') does not name its {params.shape[1]} parameters")
     if not np.isin(sweep.status, (PROVED, BOUNDARY, UNDECIDED, REFINED)).all():
         raise ThomFileError(path, "dataset /sweep/status holds a value other than 0, 1, 2, 3")
+    # /sweep/retried: leaves searched a second time ([sweep] retry_precision; absent before).
+    sweep.retried = np.zeros(cells, dtype=np.int8)
+    if "/sweep/retried" in f:
+        sweep.retried = _dataset(path, f, "/sweep/retried", (), rows=cells)
     # /boundary: the certificate of each boundary leaf with witnesses ([sweep] witnesses).
     sweep.boundary = np.full(cells, -1, dtype=np.int8)
     if "boundary" in f:

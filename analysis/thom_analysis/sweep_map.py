@@ -195,4 +195,7 @@ def region_table(result):
     columns = ["cusps", "nodes", "internal motion", "status", "cells", "regions", measure_name(sweep), "% of " + measure_name(sweep)]
     proved = sum(r[7] for r in rows if r[3] == "proved")
     title = f"{result.name}: regions over ({', '.join(sweep.names)}); {proved:.2f}% proved"
+    again = int(np.sum((sweep.retried[cells] == 1) & (sweep.status[cells] == PROVED)))
+    if again:
+        title += f" ({again} leaves by a second search)"
     return Table(columns, rows, title=title)

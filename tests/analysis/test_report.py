@@ -146,6 +146,27 @@ def test_sweep_map_and_regions(files, reports):
         assert cells == np.sum(leaves & (s["status"] == status))
 
 
+def test_the_region_table_names_leaves_proved_by_a_second_search():
+    """[sweep] retry_precision: leaves proved by their second search are proved leaves of
+    their class, and the table's title says how many there are."""
+    here = os.path.dirname(os.path.realpath(__file__))
+    with open(os.path.join(here, "..", "integration", "sweep_ranks_retry.cfg"), encoding="utf-8") as f:
+        path = runs.run_thom("retry", f.read())
+    with h5py.File(path, "r") as f:
+        status, retried = f["sweep/status"][()], f["sweep/retried"][()]
+    again = int(np.sum((status == h5file.PROVED) & (retried == 1)))
+    assert again >= 1
+    d = os.path.join(runs.WORK, "report_retry")
+    shutil.rmtree(d, ignore_errors=True)
+    r = runs.run_report(path, d)
+    assert r.returncode == 0, r.stderr
+    with open(os.path.join(d, "retry_regions.md"), encoding="utf-8") as f:
+        title = f.readline()
+    assert f"({again} leaves by a second search)" in title, title
+    proved = sum(int(row["cells"]) for row in read_csv(os.path.join(d, "retry_regions.csv")) if row["status"] == "proved")
+    assert proved == np.sum(status == h5file.PROVED)
+
+
 def bad_files(good):
     d = os.path.join(runs.WORK, "bad")
     os.makedirs(d, exist_ok=True)
