@@ -224,15 +224,23 @@ void check_together(const JobConfig& c, const std::string& path, const std::map<
   }
   too_coarse("search.cusp_precision", c.search.cusp_precision, joint, "the joint box");
   too_coarse("search.node_precision", c.search.node_precision, joint, "the joint box");
-  for (const auto& [key, precision] : {std::pair{"sweep.leaf_precision", c.sweep.leaf_precision},
-                                       std::pair{"sweep.retry_precision", c.sweep.retry_precision}})
-    if (precision > c.search.cusp_precision) {
-      const auto [l, k] = line(key, key);
-      char buf[160];
-      std::snprintf(buf, sizeof buf, "%.6g is coarser than search.cusp_precision (%.6g): the last depth's cells are searched finer, not coarser",
-                    precision, c.search.cusp_precision);
-      throw ConfigError(path, l, k, buf);
-    }
+  if (c.sweep.leaf_precision > c.search.cusp_precision) {
+    const auto [l, k] = line("sweep.leaf_precision", "sweep.leaf_precision");
+    char buf[160];
+    std::snprintf(buf, sizeof buf, "%.6g is coarser than search.cusp_precision (%.6g): the last depth's cells are searched finer, not coarser",
+                  c.sweep.leaf_precision, c.search.cusp_precision);
+    throw ConfigError(path, l, k, buf);
+  }
+  // The second search must cut finer than the leaf's first, or it repeats it box for box.
+  const bool leaf_set = c.sweep.leaf_precision > 0.0;
+  const double first = leaf_set ? c.sweep.leaf_precision : c.search.cusp_precision;
+  if (c.sweep.retry_precision >= first) {
+    const auto [l, k] = line("sweep.retry_precision", "sweep.retry_precision");
+    char buf[200];
+    std::snprintf(buf, sizeof buf, "%.6g is not finer than %s (%.6g), the precision of the leaves' first search: the second would repeat it",
+                  c.sweep.retry_precision, leaf_set ? "sweep.leaf_precision" : "search.cusp_precision", first);
+    throw ConfigError(path, l, k, buf);
+  }
   if (c.sweep.retry_precision > 0.0 && c.witnesses == 0) {
     const auto [l, k] = line("sweep.retry_precision", "sweep.retry_precision");
     throw ConfigError(path, l, k,

@@ -351,7 +351,12 @@ TEST(JobConfigError, BadRetryPrecisionOrBudget) {
   const std::string w = kManipulator + "[sweep]\nwitnesses = 2\n";  // line 7: witnesses
   expect_error(w + "retry_precision = 0\n", 8, "retry_precision", "must be positive");
   expect_error(w + "retry_precision = x\n", 8, "retry_precision", "bad number");
-  expect_error(w + "retry_precision = 1e-3\n", 8, "retry_precision", "coarser than search.cusp_precision");
+  // Not finer than the first search of the leaves (cusp precision 1e-4 by default, or
+  // leaf_precision): the second search would repeat it.
+  expect_error(w + "retry_precision = 1e-3\n", 8, "retry_precision", "not finer than search.cusp_precision (0.0001)");
+  expect_error(w + "retry_precision = 1e-4\n", 8, "retry_precision", "not finer than search.cusp_precision");
+  expect_error(w + "leaf_precision = 5e-5\nretry_precision = 5e-5\n", 9, "retry_precision",
+               "not finer than sweep.leaf_precision (5e-05)");
   // Witnesses decide which leaves are searched again: none, no second search to decide.
   expect_error(kManipulator + "[sweep]\nretry_precision = 1e-5\n", 7, "retry_precision", "needs witnesses >= 1");
   expect_error(kManipulator + "[search]\nretry_precision = 1e-5\n", 7, "retry_precision", "it belongs in [sweep]");
