@@ -48,8 +48,6 @@ JobState::JobState(const JobConfig& config, RunRecord resumed)
     c.state = std::move(s);
     cells_.push_back(std::move(c));
   }
-  for (const VerifyRecord& v : verified_)
-    if (v.role == CellRole::Witness) ++cells_.at(v.cell).witnesses_done;
   for (WorkItem& w : resumed.outstanding) {
     if (w.cell < 0 || w.cell >= static_cast<std::int32_t>(cells_.size()) || cells_[w.cell].state.complete)
       throw std::runtime_error("checkpoint: an outstanding item refers to no open cell");
@@ -315,6 +313,7 @@ void JobState::search_again_if_unexplained(int leaf) {
   std::vector<const VerifyRecord*> witnesses;
   for (const VerifyRecord& v : verified_)
     if (v.role == CellRole::Witness && v.cell == leaf) witnesses.push_back(&v);
+  if (static_cast<int>(witnesses.size()) < config_.witnesses) return;  // some still run
   if (!unexplained(judge_boundary(s, leaf, witnesses, false))) return;
   // Open again, as a cell not begun: it goes out whole (take() looks from next_whole_),
   // and a checkpoint holds it open with its witnesses, to go out again after a resume.
@@ -383,8 +382,7 @@ void JobState::conclude_verification(int cell) {
                                           : verification_verdict(counts_of(cells_.at(s.verifies).state.report), counts, proved);
   v.seconds = s.seconds;
   verified_.push_back(v);
-  if (s.role == CellRole::Witness && ++cells_[s.verifies].witnesses_done == config_.witnesses)
-    search_again_if_unexplained(s.verifies);
+  if (s.role == CellRole::Witness) search_again_if_unexplained(s.verifies);
 }
 
 JobState::Progress JobState::progress() const {

@@ -104,7 +104,6 @@ class JobState {
     std::uint64_t open_items = 0;  // queued + running
     bool queued = false;           // split into items here (its items were made)
     bool out = false;              // handed out whole, not back yet
-    std::int32_t witnesses_done = 0;  // a boundary leaf: its witnesses finished
   };
   /// Single case: queue cells in order until the queue holds kLowWater items or no cell
   /// is left. A sweep hands its cells out whole instead (whole_cells_), grid cells made
@@ -135,8 +134,9 @@ class JobState {
   /// The verification cells of a cell just proved (queued as the queue runs low).
   void add_verification_cells(int cell);
   void conclude_verification(int cell);
-  /// [sweep] retry_precision: a leaf whose witnesses have all finished and left it
-  /// unexplained is opened again, to go out whole with its second search's settings.
+  /// [sweep] retry_precision: a leaf whose witnesses have all finished (its records in
+  /// verified_, so a resumed run counts those finished before) and left it unexplained
+  /// is opened again, to go out whole with its second search's settings.
   void search_again_if_unexplained(int leaf);
   /// A leaf proved by its second search: its witnesses, designs inside it, become its
   /// verification designs (compared with its counts).

@@ -4,10 +4,15 @@
 // how the work was cut).
 #pragma once
 
+#include <unistd.h>
+
 #include <algorithm>
 #include <cstdint>
+#include <filesystem>
+#include <string>
 #include <vector>
 
+#include "io/result_file.hpp"
 #include "mpi/driver/job_state.hpp"
 #include "mpi/driver/verification.hpp"
 #include "mpi/driver/work_units.hpp"
@@ -88,6 +93,21 @@ inline RunRecord results_of(RunRecord r) {
 /// Same results, bit for bit.
 inline void expect_same_results(const RunRecord& expected, const RunRecord& actual) {
   samples::expect_same_record(results_of(expected), results_of(actual));
+}
+
+/// A run stopped at `cut`, resumed as thom_mpi --resume does (the record written to a
+/// result file and read back), and run to the end: its final record.
+inline RunRecord finished_after_resume(const JobConfig& c, const RunRecord& cut) {
+  static int resumes = 0;
+  const auto dir = std::filesystem::temp_directory_path() /
+                   ("thom_resume_" + std::to_string(::getpid()) + "_" + std::to_string(resumes++));
+  std::filesystem::create_directories(dir);
+  const std::string file = (dir / "cut.h5").string();
+  write_run_file(file, cut);
+  JobState resumed(c, read_run_file(file));
+  std::filesystem::remove_all(dir);
+  run(resumed);
+  return resumed.snapshot("complete", 1.0, 1, Balance());
 }
 
 }  // namespace thom::drive

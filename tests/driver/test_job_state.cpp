@@ -3,14 +3,11 @@
 // checkpoints taken while cells are out whole. Every way of cutting and ordering the work
 // must give the same results, bit for bit.
 #include <gtest/gtest.h>
-#include <unistd.h>
 
-#include <filesystem>
 #include <set>
 #include <tuple>
 
 #include "drive.hpp"
-#include "io/result_file.hpp"
 #include "mpi/driver/job_state.hpp"
 #include "mpi/driver/work_units.hpp"
 
@@ -250,14 +247,7 @@ TEST(JobStateWholeCells, CellsOutWholeAtACheckpointAreBegunAgainOnResume) {
   for (const CellState& s : cut.cells) open += s.complete ? 0 : 1;
   ASSERT_GT(open, 0u);
 
-  const auto dir = std::filesystem::temp_directory_path() / ("thom_job_state_" + std::to_string(::getpid()));
-  std::filesystem::create_directories(dir);
-  const std::string file = (dir / "cut.h5").string();
-  write_run_file(file, cut);
-  JobState resumed(c, read_run_file(file));
-  std::filesystem::remove_all(dir);
-  drive::run(resumed);
-  drive::expect_same_results(drive::finished(c), resumed.snapshot("complete", 1.0, 1, Balance()));
+  drive::expect_same_results(drive::finished(c), drive::finished_after_resume(c, cut));
 }
 
 

@@ -5,20 +5,16 @@
 // designs; the same result whatever the order units complete in and across a resume
 // taken while a second search is open.
 #include <gtest/gtest.h>
-#include <unistd.h>
 
-#include <filesystem>
 #include <functional>
 #include <set>
 #include <sstream>
 
 #include "drive.hpp"
 #include "io/boundary_witness.hpp"
-#include "io/result_file.hpp"
 #include "mpi/driver/job_state.hpp"
 #include "mpi/driver/summary.hpp"
 #include "mpi/driver/verification.hpp"
-#include "record_compare.hpp"
 
 using namespace thom;
 
@@ -120,7 +116,7 @@ TEST(SecondSearch, OnlyUnexplainedLeavesAreSearchedAgainAndProvedOnesAreVerified
 
 TEST(SecondSearch, SameResultWhateverTheOrderOfCompletion) {
   const JobConfig c = config(kRetry);
-  samples::expect_same_record(drive::results_of(drive::finished(c)), drive::results_of(drive::finished(c, {.reverse = true})));
+  drive::expect_same_results(drive::finished(c), drive::finished(c, {.reverse = true}));
 }
 
 // Runs unit by unit until `moment` holds for the snapshot, writes it to a file, resumes
@@ -137,15 +133,7 @@ void expect_same_after_a_resume_at(const std::function<bool(const RunRecord&)>& 
     found = moment(cut);
   }
   ASSERT_TRUE(found) << "no moment with " << what;
-
-  const auto dir = std::filesystem::temp_directory_path() / ("thom_retry_" + std::to_string(::getpid()));
-  std::filesystem::create_directories(dir);
-  const std::string file = (dir / "cut.h5").string();
-  write_run_file(file, cut);
-  JobState resumed(c, read_run_file(file));
-  std::filesystem::remove_all(dir);
-  drive::run(resumed);
-  samples::expect_same_record(drive::results_of(whole), drive::results_of(resumed.snapshot("complete", 1.0, 1, Balance())));
+  drive::expect_same_results(whole, drive::finished_after_resume(c, cut));
 }
 
 TEST(SecondSearch, AnOpenSecondSearchSurvivesAResume) {

@@ -3,16 +3,13 @@
 // are no sweep cells, the same whatever the order items complete in, and across a resume;
 // and what the summary says of undecided boxes and of a sweep on a J with a border.
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <bit>
 #include <cfenv>
-#include <filesystem>
 #include <sstream>
 
 #include "drive.hpp"
-#include "io/result_file.hpp"
 #include "mpi/driver/job_state.hpp"
 #include "mpi/driver/summary.hpp"
 #include "mpi/driver/verification.hpp"
@@ -300,14 +297,7 @@ TEST(JobStateVerification, OpenVerificationCellsSurviveAResume) {
   ASSERT_FALSE(cut.verified.empty());
   EXPECT_EQ(cut.cells.back().role, CellRole::Verification);  // after every sweep cell
 
-  const auto dir = std::filesystem::temp_directory_path() / ("thom_verify_" + std::to_string(::getpid()));
-  std::filesystem::create_directories(dir);
-  const std::string file = (dir / "cut.h5").string();
-  write_run_file(file, cut);
-  JobState resumed(c, read_run_file(file));
-  std::filesystem::remove_all(dir);
-  run_job(resumed);
-  const RunRecord end = resumed.snapshot("complete", 1.0, 1, Balance());
+  const RunRecord end = drive::finished_after_resume(c, cut);
   EXPECT_EQ(end.cells.size(), whole.cells.size());
   expect_same_verification(whole, end);
 }
