@@ -95,3 +95,11 @@ add_test(NAME collision_ranks_resume
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/collision_test.py $<TARGET_FILE:thom_mpi>
           ${MPIEXEC_EXECUTABLE} ${PROJECT_SOURCE_DIR}/jobs/cases ${CMAKE_CURRENT_BINARY_DIR}/collision)
 set_tests_properties(collision_ranks_resume PROPERTIES TIMEOUT 600 LABELS "integration;collision")
+
+# ---- The independent audit of a result file (tests/bench/audit_chart): the oracle
+# agrees with a chart piece's proved cells and certified leaves, and catches a wrong
+# count and a wrong witness planted in copies of the file
+add_test(NAME audit_chart
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/audit_chart_test.py $<TARGET_FILE:thom_mpi>
+          ${CMAKE_CURRENT_SOURCE_DIR}/audit_chart.cfg ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR}/audit_chart)
+set_tests_properties(audit_chart PROPERTIES TIMEOUT 900 LABELS integration)
