@@ -1,8 +1,10 @@
 // thom_oracle_counts: the independent oracle's counts (census.hpp: MPFR, no code shared
 // with thom) of point designs read from stdin, for audits of result files
-// (tests/bench/audit_chart). J is the whole torus.
+// (tests/bench/audit_chart).
 //
-// usage: thom_oracle_counts [--grid N]
+// usage: thom_oracle_counts [--grid N] [--joints LO2 HI2 LO3 HI3]
+// J is the box of the --joints decimals (θ2 then θ3), the whole torus without it; a node
+// counts when both its points lie in J, as in thom.
 // Each input line: TAG d2 d3 d4 r2 r3 beta2 beta3 (decimals, parsed exactly by MPFR).
 // Each output line: TAG CUSPS NODES LINES UNRESOLVED, LINES the number of internal-motion
 // lines, UNRESOLVED the candidates Newton did not settle (the counts are then not the
@@ -34,8 +36,11 @@ int main(int argc, char** argv) {
     if (a == "--grid" && i + 1 < argc) {
       options.grid = std::atoi(argv[++i]);
       if (options.grid < 16) fail("--grid: expected a whole number >= 16, got '" + std::string(argv[i]) + "'");
+    } else if (a == "--joints" && i + 4 < argc) {
+      options.joints.lo2 = argv[++i], options.joints.hi2 = argv[++i];
+      options.joints.lo3 = argv[++i], options.joints.hi3 = argv[++i];
     } else {
-      fail("unknown argument '" + a + "' (usage: thom_oracle_counts [--grid N] < designs)");
+      fail("unknown argument '" + a + "' (usage: thom_oracle_counts [--grid N] [--joints LO2 HI2 LO3 HI3] < designs)");
     }
   }
   std::string line;
