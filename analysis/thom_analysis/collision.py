@@ -22,7 +22,7 @@ from matplotlib.lines import Line2D
 from matplotlib.patches import Patch, Rectangle
 
 from . import notation
-from .h5file import ThomFileError, _config_section, _decode
+from .h5file import ThomFileError, config_section, _decode
 
 GIDS = {
     "free_pos": "paving-free-det-positive",

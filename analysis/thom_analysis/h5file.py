@@ -88,14 +88,14 @@ class ThomResult:
 
     def joint_box(self):
         """J from the config text ([search] theta2/theta3), or the format's default."""
-        search = _config_section(self.config_text, "search")
+        search = config_section(self.config_text, "search")
         box = []
         for key, default in zip(("theta2", "theta3"), DEFAULT_JOINT_BOX):
             box.append(_parse_interval(search.get(key)) or default)
         return tuple(box)
 
     def singular_set_precision(self):
-        value = _config_section(self.config_text, "search").get("singular_set_precision")
+        value = config_section(self.config_text, "search").get("singular_set_precision")
         try:
             return float(value) if value is not None else None
         except ValueError:
@@ -269,7 +269,7 @@ def _one_line(error):
     return text or type(error).__name__
 
 
-def _config_section(text, section):
+def config_section(text, section):
     parser = configparser.ConfigParser(inline_comment_prefixes=("#", ";"),
                                        comment_prefixes=("#", ";"), strict=False,
                                        interpolation=None)
