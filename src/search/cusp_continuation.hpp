@@ -8,16 +8,23 @@
 // σ = 0), or (c) to have ∂F/∂θ nonsingular and Df ≠ 0 (every root there is regular), and
 // either p_x ≠ 0 or the roots of F on the line stay on it (∂f/∂θ3 ≠ 0 and ∂σ/∂θ2 ≠ 0, or
 // the system (∂σ/∂θ2, p_x) regular: then near a root on the line every root of F is on
-// the line). Then the set C of pairs (cusp, p) is closed: a limit of cusps lies in a (c)
+// the line), or (c') for a fixed vector ℓ with ℓ·∂f/∂θ3 ≠ 0 on the box, the system
+// (σ, g = ℓ·F) regular and without root on a line (∂σ/∂θ2 ≠ 0 or σ ≠ 0 where the box
+// meets one): on σ = 0 off the lines Df has rank one and range span(∂f/∂θ3), so the
+// cusps of the box are exactly its roots of (σ, g), and its Jacobian's row ∇σ ≠ 0 rules
+// out w = 0. Then the set C of pairs (cusp, p) is closed: a limit of cusps lies in a (c)
 // box, is a regular root of F, off the lines (near a root on a line all roots are on
 // it), and w cannot vanish there (at a regular root with w = 0 the root set near it is
-// the path of a critical point of σ, w = 0 all along). By the implicit function theorem
+// the path of a critical point of σ, w = 0 all along) — or in a (c') box, a root of
+// (σ, g) there, so a cusp. By the implicit function theorem (for F, or for (σ, g), whose
+// roots near a cusp of a (c') box are the cusps: ℓ·∂f/∂θ3 ≠ 0 and p_x ≠ 0 nearby)
 // C is, near each point, the graph of a continuous θ(p); C compact, P connected: C → P
 // is a covering, so every p of P has the same number of cusps. The count at the centre
 // of P, proved by a point search, holds for the whole box. Boxes are (θ2, θ3, q1, q2,
 // q3), q the (at most three) wide parameters (swept.hpp); where neither holds at the
 // precision the box is reported: there the count may change. With the θ2 mirror
-// (model/mirror.hpp) (a)–(c) hold at θ exactly when at (−θ2, θ3): J × P is covered by
+// (model/mirror.hpp) (a)–(c) hold at θ exactly when at (−θ2, θ3), (c') with ℓ
+// reflected: J × P is covered by
 // searching θ2 ≥ 0 (CaseAnalysis::mirrored, src/DESIGN.md §Continuation).
 #pragma once
 

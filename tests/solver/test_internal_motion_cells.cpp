@@ -112,7 +112,7 @@ enum class Source { SweepCell, SingleCase };
 
 enum class Expect { AnyVerdict, Proved };
 
-void check_cell(const Cell& c, Source source, Expect expect = Expect::AnyVerdict) {
+void check_cell(const Cell& c, Source source, Expect expect = Expect::AnyVerdict, double precision = 1e-2) {
   const thom::Parameters box = source == Source::SweepCell ? sweep_cell_box(c) : single_case_box(c);
   const std::string label =
       std::string(source == Source::SweepCell ? "sweep cell " : "single case ") + c.name;
@@ -143,7 +143,7 @@ void check_cell(const Cell& c, Source source, Expect expect = Expect::AnyVerdict
   }
 
   double seconds = 0.0;
-  const thom::CaseReport r = run_case(box, torus_settings(1e-2, false), &seconds);
+  const thom::CaseReport r = run_case(box, torus_settings(precision, false), &seconds);
   std::cout << label << ": " << (r.cusps_proved() ? "proved" : "not proved") << ", " << r.cusps.size()
             << " cusps, " << r.cusp_undecided.size() << " undecided"
             << (r.cusps_at_centre ? " (by continuation)" : "") << "; oracle (corners | centre | interior):"
@@ -194,6 +194,16 @@ TEST_P(ProvedInternalMotionCell, SingleCaseIsProvedWithTheOraclesCountEverywhere
 
 INSTANTIATE_TEST_SUITE_P(ChartR2Half, ProvedInternalMotionCell, ::testing::ValuesIn(kProvedCells),
                          [](const auto& info) { return info.param.name; });
+
+// A chart leaf 0.02375 wide where two of the 4 cusps come within 0.008-0.042 in θ3 of a
+// line that moves 0.06 across the leaf. Along the line the cusp system has a root of its
+// own (∂σ/∂θ2 = 0) next to each such cusp, and between the two every box was left
+// undecided at 1e-3 (55,303 boxes); the cusps as roots of (σ, ℓ·F) have no root on the
+// line, and the count is proved (src/DESIGN.md §Continuation, (c')).
+TEST(CuspNearAMovingLine, LeafOfTheChartIsProvedWithTheOraclesCountEverywhere) {
+  check_cell({"d3_2_74125_2_765_d4_2_88375_2_9075", "2.74125", "2.765", "2.88375", "2.9075"}, Source::SingleCase,
+             Expect::Proved, 1e-3);
+}
 
 TEST(InternalMotionPoint, TwoCuspsNearALineAreProvedInBoxesHoldingTheOraclesCuspsOffTheLines) {
   // d3 = 0.45, d4 = 0.58: the oracle's 2 cusps lie 0.037 from the lines θ3 = ±2.4589.
