@@ -34,12 +34,27 @@ bool line_roots_stay(const CuspSystem::OnSubBox& sys, const Box<2>& x, const Cus
   return !tangency_free || never_tangent(sys, x, rd);
 }
 
+// The box's LineReading, read once, when a test first needs it (det Df factors).
+class LazyLines {
+ public:
+  LazyLines(const CuspSystem::OnSubBox& sys, const Box<2>& x) : sys_(sys), x_(x) {}
+  const CuspSystem::LineReading& get() {
+    if (!read_) lines_ = sys_.read_lines(x_), read_ = true;
+    return lines_;
+  }
+
+ private:
+  const CuspSystem::OnSubBox& sys_;
+  const Box<2>& x_;
+  CuspSystem::LineReading lines_;
+  bool read_ = false;
+};
+
 // Off the lines, or the roots on them stay on them (above).
 bool lines_settled(const CuspSystem::OnSubBox& sys, const Box<2>& x, const CuspSystem::Reading& rd,
-                   bool tangency_free) {
+                   LazyLines& lines, bool tangency_free) {
   if (!sys.det_factors()) return true;
-  const CuspSystem::LineReading lines = sys.read_lines(x);
-  return !contains_zero(lines.px) || line_roots_stay(sys, x, rd, lines, tangency_free);
+  return !contains_zero(lines.get().px) || line_roots_stay(sys, x, rd, lines.get(), tangency_free);
 }
 
 // (c') The cusps of the box as the roots of (σ, g), g = ℓ·F for a fixed vector ℓ with
@@ -53,7 +68,7 @@ bool lines_settled(const CuspSystem::OnSubBox& sys, const Box<2>& x, const CuspS
 // every parameter, the cusps are exactly the roots of (σ, g), a graph over the
 // parameters. src/DESIGN.md §Continuation.
 bool cusps_regular_on_sigma(const CuspSystem::OnSubBox& sys, const Box<2>& x, const CuspSystem::Reading& rd,
-                            const IMatrix<2>& jac) {
+                            const IMatrix<2>& jac, LazyLines& lines) {
   const double a = mid(rd.df(0, 1)), b = mid(rd.df(1, 1));
   if (!std::isfinite(a) || !std::isfinite(b)) return false;  // ℓ must be a vector
   const Interval l0(a), l1(b);
@@ -62,7 +77,7 @@ bool cusps_regular_on_sigma(const CuspSystem::OnSubBox& sys, const Box<2>& x, co
   IMatrix<2> m;  // ∂(σ, g)/∂(θ2, θ3); ∇σ = (w2, −w1)
   m << rd.w(1), -rd.w(0), l0 * jac(0, 0) + l1 * jac(1, 0), l0 * jac(0, 1) + l1 * jac(1, 1);
   if (!regular<2>(m)) return false;
-  if (!sys.det_factors() || !contains_zero(sys.read_lines(x).px)) return true;
+  if (!sys.det_factors() || !contains_zero(lines.get().px)) return true;
   return never_tangent(sys, x, rd);
 }
 
@@ -103,11 +118,12 @@ void CuspContinuationProblem::process(const BoxType& b, std::vector<BoxType>& ch
   for (int i = 0; i < 2; ++i)
     for (int k = 0; k < 2; ++k) df_nonzero = df_nonzero || !contains_zero(rd.df(i, k));
   const bool w_nonzero = !contains_zero(rd.w(0)) || !contains_zero(rd.w(1));
-  if (df_nonzero && (!smooth_ || w_nonzero) && regular<2>(jac) && lines_settled(sys, x, rd, smooth_)) {
+  LazyLines lines(sys, x);
+  if (df_nonzero && (!smooth_ || w_nonzero) && regular<2>(jac) && lines_settled(sys, x, rd, lines, smooth_)) {
     ++stats.excluded;  // settled: nothing here can change the count
     return;
   }
-  if (cusps_regular_on_sigma(sys, x, rd, jac)) {
+  if (cusps_regular_on_sigma(sys, x, rd, jac, lines)) {
     ++stats.excluded;  // (c'), settled the same way
     return;
   }
