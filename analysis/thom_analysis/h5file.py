@@ -8,6 +8,8 @@ is a single line, so the command line tool can report it without a traceback.
 import configparser
 import os
 import stat
+import subprocess
+import sys
 from types import SimpleNamespace
 
 import h5py
@@ -121,6 +123,12 @@ def load(path):
         is_hdf5 = False
     if not is_hdf5:
         raise ThomFileError(path, "not an HDF5 file")
+    if not _survives_reading(path):
+        raise ThomFileError(path, "damaged HDF5 file (the HDF5 library crashed reading it)")
+    return _load_hdf5(path)
+
+
+def _load_hdf5(path):
     try:
         with h5py.File(path, "r") as f:
             return _read(path, f)
@@ -128,6 +136,27 @@ def load(path):
         raise
     except Exception as e:  # truncated or corrupted: HDF5 reports it in many ways
         raise ThomFileError(path, f"damaged HDF5 file ({_one_line(e)})")
+
+
+# The HDF5 library under h5py may crash (a segmentation fault, a double free) on some
+# damaged files instead of raising; thom's --resume, in C++, refuses them with a message.
+# So the file is first read, exactly as below, in a child process.
+_PROBE = (
+    "import sys\n"
+    "from thom_analysis import h5file\n"
+    "try:\n"
+    "    h5file._load_hdf5(sys.argv[1])\n"
+    "except Exception:\n"
+    "    pass  # an error h5py raises, or a ThomFileError: the reading itself reports it\n"
+)
+
+
+def _survives_reading(path):
+    package_root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+    env = dict(os.environ, PYTHONPATH=package_root + os.pathsep + os.environ.get("PYTHONPATH", ""))
+    probe = subprocess.run([sys.executable, "-c", _PROBE, path], env=env, stdout=subprocess.DEVNULL,
+                           stderr=subprocess.DEVNULL)
+    return probe.returncode >= 0  # negative: killed by a signal
 
 
 def _read(path, f):
