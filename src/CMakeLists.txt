@@ -17,6 +17,7 @@ add_library(thom_core STATIC
   search/case_analysis.cpp
   search/case_systems.cpp
   search/cusp_search.cpp
+  search/cusps_for_every_robot.cpp
   search/cusp_continuation.cpp
   search/sub_cell.cpp
   search/swept.cpp

@@ -10,7 +10,6 @@
 #include "io/parameter_index.hpp"
 #include "mpi/driver/collision_summary.hpp"
 #include "mpi/driver/verification.hpp"
-#include "search/cusp_continuation.hpp"
 
 namespace thom {
 namespace {
@@ -64,8 +63,8 @@ void print_case(std::ostream& out, const RunRecord& run, const CellState& c) {
   }
   if (const std::size_t moving = r.root_motion_boxes())
     out << "undecided: " << moving << " box(es) narrower than their root's motion over the parameter box (no box that\n"
-           "  small holds it for every robot); J the whole torus (theta2 = theta3 = [-3.14159265358979324,\n"
-           "  3.14159265358979324]) lets continuation try to prove counts for the whole box instead\n";
+           "  small holds it for every robot); continuation, which proves counts for the whole box instead,\n"
+           "  needs the cusps searched ([search] cusps = yes)\n";
   print_collision(out, c);
   (void)run;
 }
@@ -102,20 +101,6 @@ int print_sweep(std::ostream& out, const CellState* cells, std::size_t n) {
     out << "  " << count_of(std::get<0>(k), "cusps") << ", " << count_of(std::get<1>(k), "nodes")
         << (std::get<2>(k) ? ", internal motion" : "") << ": " << count << " cells\n";
   return leaves - proved;
-}
-
-// Continuation, which proves counts over wide cells, needs J without border
-// (src/DESIGN.md §Continuation): a sweep on a J with one says so when cells are unproved.
-void print_border_hint(std::ostream& out, const RunRecord& run) {
-  try {
-    const SearchSettings s = parse_config(run.config_path, run.config_text).search;
-    if (covers_circle(s.theta2) && covers_circle(s.theta3)) return;
-  } catch (const ConfigError&) {
-    return;
-  }
-  out << "  J has a border (theta2, theta3 not the whole circle): the cells are searched without\n"
-         "  continuation, which rarely proves a wide cell; J the whole torus (theta2 = theta3 =\n"
-         "  [-3.14159265358979324, 3.14159265358979324]) proves counts over cells by continuation\n";
 }
 
 std::string counts_text(std::int32_t cusps, std::int32_t nodes) {
@@ -195,7 +180,7 @@ void print_summary(std::ostream& out, const RunRecord& run, const std::string& o
       << (run.ranks > 1 ? "s, " + std::to_string(run.ranks - 1) + " worker" + (run.ranks > 2 ? "s" : "") : "")
       << ")\n";
   if (run.is_sweep) {
-    if (print_sweep(out, run.cells.data(), run.cells.size()) > 0) print_border_hint(out, run);
+    print_sweep(out, run.cells.data(), run.cells.size());
     print_verification(out, run);
     print_boundaries(out, run);
     print_retries(out, run);

@@ -58,8 +58,7 @@ CaseAnalysis::CaseAnalysis(const Parameters& params, const SearchSettings& setti
   }
   if (settings.collision)
     collision_ = std::make_unique<CollisionAnalysis>(box_->map, settings.collision, settings.theta2, settings.theta3);
-  if (!settings.search_cusps || im_.set_aside || !covers_circle(settings.theta2) || !covers_circle(settings.theta3))
-    return;
+  if (!settings.search_cusps || im_.set_aside) return;
   swept_ = wide;
   if (!swept_) return;
   mirrored_ = settings.mirror && has_theta2_mirror(params) && lo(settings.theta2) == -hi(settings.theta2);

@@ -43,7 +43,8 @@ class CaseAnalysis {
   /// Counts of this parameter box by continuation (cusp_continuation.hpp for cusps,
   /// node_continuation.hpp for nodes): when the box has wide parameters (at most three of
   /// them coordinates of the continuation boxes: interval_parameters), no band set
-  /// aside for internal motion, J is the whole torus and cusps are asked for.
+  /// aside for internal motion and cusps are asked for (J the torus, or a box with a
+  /// border: src/DESIGN.md §Continuation, "J with a border").
   /// The point searches then run on the centre manipulator, and the continuation items
   /// prove that its counts hold for the whole box.
   bool by_continuation() const { return swept_.has_value(); }

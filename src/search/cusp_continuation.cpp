@@ -83,11 +83,6 @@ bool cusps_regular_on_sigma(const CuspSystem::OnSubBox& sys, const Box<2>& x, co
 
 }  // namespace
 
-bool covers_circle(const Interval& theta) {
-  UpwardRounding up;
-  return lo(Interval(hi(theta)) - Interval(lo(theta))) >= hi(two_pi_interval());
-}
-
 CuspContinuationProblem::CuspContinuationProblem(SubCellSystems& cell_systems, const Parameters& cell,
                                                  const Swept& swept, double precision, bool smooth_singular_set)
     : sys_(cell_systems), cell_(cell), swept_(swept), precision_(precision), smooth_(smooth_singular_set) {}
@@ -99,7 +94,8 @@ CuspContinuationProblem::BoxType CuspContinuationProblem::whole(const Box<2>& jo
 
 void CuspContinuationProblem::process(const BoxType& b, std::vector<BoxType>& children, SearchStats& stats) {
   const Parameters p = parameters_at(cell_, swept_, b);
-  const CuspSystem::OnSubBox sys(sys_.at(p).cusp(), p);
+  const CellSystems cell = sys_.at(p);
+  const CuspSystem::OnSubBox sys(cell.cusp(), p);
   const Box<2> x = variables_of<2>(b);
   const CuspSystem::Reading rd = sys.read(x);
   if (!may_vanish(rd.F)) {
@@ -114,6 +110,11 @@ void CuspContinuationProblem::process(const BoxType& b, std::vector<BoxType>& ch
     return;
   }
   const IMatrix<2> jac = sys.jacobian(x);
+  // On the border of J only (a) and (b) settle a box: a cusp there may leave J.
+  if (cell.domain.meets_border(x)) {
+    contract_or_bisect<2>(sys, b, jac, precision_, children, undecided, stats);
+    return;
+  }
   bool df_nonzero = false;
   for (int i = 0; i < 2; ++i)
     for (int k = 0; k < 2; ++k) df_nonzero = df_nonzero || !contains_zero(rd.df(i, k));

@@ -1,6 +1,7 @@
 // Cusp counts over a parameter box by continuation (src/DESIGN.md §Continuation).
 //
-// Let J be the whole torus (no border) and P a box of parameters, with no band set aside
+// Let J be the whole torus (for a J with a border, see the end) and P a box of parameters,
+// with no band set aside
 // for internal motion. The cusps of p are the roots of the cusp system F(θ, p) = Df·w
 // with w ≠ 0, Df ≠ 0 and off the internal-motion lines {p_x = 0} (only when
 // det Df = p_x·σ factors; line_roots.hpp). This search covers J × P with boxes each of
@@ -26,6 +27,11 @@
 // (model/mirror.hpp) (a)–(c) hold at θ exactly when at (−θ2, θ3), (c') with ℓ
 // reflected: J × P is covered by
 // searching θ2 ≥ 0 (CaseAnalysis::mirrored, src/DESIGN.md §Continuation).
+// J with a border: the counts are of the cusps in J. The search covers J × P, and a box
+// that may hold a point of ∂J (JointDomain::meets_border) is settled by (a) or (b) only.
+// A limit (θ*, p*) of cusps in J then has θ* ∉ ∂J (every box holding θ* meets ∂J and holds
+// no cusp), so the set of (cusp in J, p) is closed, locally a graph in the open J by the
+// argument above: a covering again.
 #pragma once
 
 #include <array>
@@ -40,9 +46,6 @@
 #include "systems/cusp_system.hpp"
 
 namespace thom {
-
-/// θ covers the whole circle (the continuation argument needs J without border).
-bool covers_circle(const Interval& theta);
 
 class CuspContinuationProblem {
  public:

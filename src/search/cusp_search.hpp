@@ -26,11 +26,14 @@ class CuspProblem {
   /// One box; `deep`: below the precision, down to the floor (deep_attack.hpp).
   void step(const Box<2>& x, std::vector<Box<2>>& children, SearchStats& stats, bool deep);
 
+  /// A box proved to hold a unique root of the system: a cusp (into `cusps`) when it
+  /// passes the checks above, else nothing or an undecided box.
+  void certify(const Box<2>& unique, SearchStats& stats);
+
   std::vector<CuspRecord> cusps;
   std::vector<UndecidedBox<2>> undecided;
 
  private:
-  void certify(const Box<2>& unique, SearchStats& stats);
 
   const CuspSystem& sys_;
   const JointDomain& domain_;

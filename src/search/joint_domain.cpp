@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "arith/constants.hpp"
+#include "arith/rounding.hpp"
 
 namespace thom {
 
@@ -20,6 +21,11 @@ Where locate_mod_2pi(const Interval& x, const Interval& a) {
     if (overlaps(xk, a)) any_overlap = true;
   }
   return any_overlap ? Where::Straddles : Where::Outside;
+}
+
+bool covers_circle(const Interval& theta) {
+  UpwardRounding up;
+  return lo(Interval(hi(theta)) - Interval(lo(theta))) >= hi(two_pi_interval());
 }
 
 JointDomain::JointDomain(const Interval& theta2, const Interval& theta3, std::vector<Interval> bands)
@@ -43,6 +49,17 @@ Where JointDomain::locate_band(const Box<2>& b) const {
     if (w == Where::Straddles) straddles = true;
   }
   return straddles ? Where::Straddles : Where::Outside;
+}
+
+bool JointDomain::meets_border(const Box<2>& b) const {
+  for (int i = 0; i < 2; ++i) {
+    const Interval& t = theta(i);
+    if (covers_circle(t)) continue;
+    // b(i) may hold an end of θi modulo 2π (an end as a point interval: any lift).
+    if (locate_mod_2pi(b(i), Interval(lo(t))) != Where::Outside) return true;
+    if (locate_mod_2pi(b(i), Interval(hi(t))) != Where::Outside) return true;
+  }
+  return false;
 }
 
 std::vector<Box<2>> JointDomain::outside_bands() const {

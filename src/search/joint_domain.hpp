@@ -23,6 +23,10 @@ class JointDomain {
   Where locate(const Box<2>& b) const;
   /// Every point of b is in one band, none is in any band, or undecided.
   Where locate_band(const Box<2>& b) const;
+  /// b may hold a point of the border of J (angles modulo 2π; an angle that covers the
+  /// circle has no border). A continuation settles such a box only by proving it holds
+  /// no root: a root there may leave J (src/DESIGN.md §Continuation, "J with a border").
+  bool meets_border(const Box<2>& b) const;
 
   /// J minus the bands, as boxes (the cusp search domain).
   std::vector<Box<2>> outside_bands() const;
@@ -37,5 +41,8 @@ class JointDomain {
 
 /// Where the points of x lie relative to the set a + 2πZ.
 Where locate_mod_2pi(const Interval& x, const Interval& a);
+
+/// θ covers the whole circle: J has no border in this angle.
+bool covers_circle(const Interval& theta);
 
 }  // namespace thom

@@ -8,6 +8,14 @@
 #include "systems/pair_system.hpp"
 
 namespace thom {
+namespace {
+
+// Either point of the pair may lie on the border of J.
+bool meets_border(const JointDomain& domain, const Box<2>& a, const Box<2>& b) {
+  return domain.meets_border(a) || domain.meets_border(b);
+}
+
+}  // namespace
 
 BallContinuationProblem::BallContinuationProblem(SubCellSystems& cell, const Parameters& params,
                                                  const Swept& swept, double precision)
@@ -38,7 +46,9 @@ void BallContinuationProblem::process(const BoxType& b, std::vector<BoxType>& ch
   Box<2> plus, minus;
   pair_points(x, plus, minus);
   // The line tests read the cusp system, built for the sub-box only when first needed.
-  if (regular<4>(jac) && line_pairs_stay(CuspSystem::OnSubBox(cell.cusp(), p), plus, minus)) {
+  // A pair with a point on the border of J is settled only without a root: it may leave J.
+  if (!meets_border(cell.domain, plus, minus) && regular<4>(jac) &&
+      line_pairs_stay(CuspSystem::OnSubBox(cell.cusp(), p), plus, minus)) {
     ++stats.excluded;  // settled: every root here is regular, for every parameter
     return;
   }
@@ -71,8 +81,9 @@ void PairContinuationProblem::process(const BoxType& b, std::vector<BoxType>& ch
     ++stats.excluded;
     return;
   }
-  if (regular<4>(jac) &&
-      line_pairs_stay(CuspSystem::OnSubBox(cell.cusp(), p), Box<2>(x(0), x(1)), Box<2>(x(2), x(3)))) {
+  const Box<2> a(x(0), x(1)), b2(x(2), x(3));
+  if (!meets_border(cell.domain, a, b2) && regular<4>(jac) &&
+      line_pairs_stay(CuspSystem::OnSubBox(cell.cusp(), p), a, b2)) {
     ++stats.excluded;
     return;
   }

@@ -1,7 +1,8 @@
 // Node counts over a parameter box by continuation (continues cusp_continuation.hpp;
 // src/DESIGN.md §Continuation).
 //
-// Let J be the whole torus and P a box of parameters with no band set aside. The nodes
+// Let J be the whole torus (a border: see the end) and P a box of parameters with no
+// band set aside. The nodes
 // of p are the unordered pairs {a ≠ b} of points of {σ = 0} with f(a) = f(b), except the
 // pairs of two points of one internal-motion line (line_roots.hpp). Suppose
 //  (i)   the cusp count is proved by continuation (cusp_continuation.hpp), with
@@ -26,6 +27,10 @@
 // Boxes are (ball or pair coordinates, q1, q2, q3), as in the cusp search. With the θ2
 // mirror (model/mirror.hpp) (ii)–(iv) hold at a pair exactly when at its mirror image, so
 // half of each domain is searched (mirror_half_excluded; src/DESIGN.md §Continuation).
+// J with a border: the nodes are the pairs with both points in J. A box one of whose two
+// points may lie on ∂J is settled only by holding no root (one with a point outside J
+// holds no such pair); with the cusps kept off ∂J (cusp_continuation.hpp), a limit of
+// nodes of J has both points off ∂J, and the argument above applies inside J.
 #pragma once
 
 #include <array>

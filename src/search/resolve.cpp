@@ -7,6 +7,7 @@
 #include "arith/sincos.hpp"
 #include "newton/interval_newton.hpp"
 #include "search/cancel.hpp"
+#include "search/cusps_for_every_robot.hpp"
 #include "search/ball_domain.hpp"
 #include "search/line_roots.hpp"
 #include "systems/pair_system.hpp"
@@ -308,6 +309,13 @@ CaseReport CaseCollector::resolve(const CaseAnalysis& analysis) const {
     }
     if (!merged) rep.nodes.push_back(n);
   }
+  // Continuation proved the count; where each of the centre's cusps can be enclosed for
+  // every robot of the box, those boxes are reported instead of the centre's.
+  if (rep.cusps_at_centre && rep.cusps_proved() && !rep.cusps.empty())
+    if (auto every = cusps_for_every_robot(analysis.box_systems().cusp(), dom, s, rep.cusps)) {
+      rep.cusps = std::move(*every);
+      rep.cusps_at_centre = false;
+    }
   return rep;
 }
 

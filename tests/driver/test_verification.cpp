@@ -328,52 +328,30 @@ TEST(JobStateVerification, ADisagreementIsLoudAndExitsWithThree) {
   EXPECT_EQ(exit_status(run), 3);
 }
 
-// A tolerance box on the paper's J (a border: no continuation) leaves boxes narrower than
-// their roots' motion undecided (Undecided::RootMotion); the summary says how many and
-// what would prove the counts. The same box on the torus is proved: no such line.
+// A tolerance box searched for nodes alone (no cusps: no continuation, which starts from
+// the cusps) leaves boxes narrower than their roots' motion undecided
+// (Undecided::RootMotion); the summary says how many and what would prove the counts. The
+// same box with the cusps searched goes by continuation and is proved: no such line.
 TEST(Summary, NamesTheBoxesNarrowerThanTheirRootsMotion) {
-  const std::string robot = "[manipulator]\nd2 = 1\nd3 = [1.495, 1.505]\nd4 = 0.7\nr2 = 0.5\n[search]\nnodes = no\n";
-  const RunRecord papers = finished(parse_config("tol.cfg", robot));
-  ASSERT_EQ(papers.cells.size(), 1u);
-  const CaseReport& r = papers.cells[0].report;
+  const std::string robot = "[manipulator]\nd2 = 1\nd3 = [1.495, 1.505]\nd4 = 0.7\nr2 = 0.5\n[search]\n";
+  const RunRecord plain = finished(parse_config("tol.cfg", robot + "cusps = no\n"));
+  ASSERT_EQ(plain.cells.size(), 1u);
+  const CaseReport& r = plain.cells[0].report;
   std::size_t moving = 0;  // counted here, not by CaseReport::root_motion_boxes, which the summary uses
-  for (const auto& u : r.cusp_undecided) moving += u.why == Undecided::RootMotion;
+  for (const auto* boxes : {&r.node_undecided, &r.pair_undecided})
+    for (const auto& u : *boxes) moving += u.why == Undecided::RootMotion;
   ASSERT_GT(moving, 0u);
   std::ostringstream out;
-  print_summary(out, papers, "out.h5");
+  print_summary(out, plain, "out.h5");
   EXPECT_NE(out.str().find("undecided: " + std::to_string(moving) + " box(es) narrower than their root's motion"),
             std::string::npos)
       << out.str();
-  const RunRecord torus = finished(parse_config(
-      "torus.cfg", robot + "theta2 = [-3.14159265358979324, 3.14159265358979324]\n"
-                           "theta3 = [-3.14159265358979324, 3.14159265358979324]\n"));
-  ASSERT_TRUE(torus.cells[0].report.cusps_proved());
+  EXPECT_NE(out.str().find("cusps = yes"), std::string::npos) << out.str();
+  const RunRecord both = finished(parse_config("both.cfg", robot));
+  ASSERT_TRUE(both.cells[0].report.cusps_proved() && both.cells[0].report.nodes_proved());
   std::ostringstream quiet;
-  print_summary(quiet, torus, "out.h5");
+  print_summary(quiet, both, "out.h5");
   EXPECT_EQ(quiet.str().find("narrower than their root's motion"), std::string::npos) << quiet.str();
-}
-
-// A sweep on the paper's J (a border) whose cells are not proved says what would prove
-// counts over cells; the same sweep on the torus does not.
-TEST(Summary, ASweepOnAJWithABorderSaysContinuationNeedsTheTorus) {
-  const std::string sweep = "[manipulator]\nd2 = 1\nr2 = 0.5\nr3 = 0\n[search]\ncusp_precision = 1e-2\n"
-                            "[sweep]\nd3 = [1, 2] / 2\nd4 = [0.3, 0.6] / 1\ncell_budget = 200000\n";
-  const RunRecord papers = finished(parse_config("border.cfg", sweep));
-  std::size_t unproved = 0;
-  for (const CellState& c : papers.cells) unproved += c.status != CellStatus::Proved;
-  ASSERT_GT(unproved, 0u);
-  std::ostringstream out;
-  print_summary(out, papers, "out.h5");
-  EXPECT_NE(out.str().find("J has a border"), std::string::npos) << out.str();
-  const RunRecord on_torus = finished(parse_config("torus.cfg", sweep + "[search]\n"
-                                                   "theta2 = [-3.14159265358979324, 3.14159265358979324]\n"
-                                                   "theta3 = [-3.14159265358979324, 3.14159265358979324]\n"));
-  ASSERT_TRUE(std::any_of(on_torus.cells.begin(), on_torus.cells.end(),
-                          [](const CellState& c) { return c.status != CellStatus::Proved; }))
-      << "every cell proved on the torus: the hint would be left out for that reason alone";
-  std::ostringstream torus;
-  print_summary(torus, on_torus, "out.h5");
-  EXPECT_EQ(torus.str().find("J has a border"), std::string::npos) << torus.str();
 }
 
 }  // namespace

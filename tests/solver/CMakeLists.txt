@@ -27,7 +27,12 @@ if(TARGET thom_driver)
   target_include_directories(test_solver_chart_cells PRIVATE ${PROJECT_SOURCE_DIR}/tests/driver)
 endif()
 # Tolerance boxes around cases a, b, e (±0.005 on d2, d3, d4, r2): both counts proved by
-# continuation, against the oracle at corners, centre and interior designs; on the paper's
-# J the searches must end (they once ran without end: the timeout fails them) and what they
-# certify must hold.
+# continuation, against the oracle at corners, centre and interior designs, on the torus
+# and on the paper's J (a border).
 thom_add_gtest(test_solver_tolerance_boxes SOURCES test_tolerance_boxes.cpp LIBS thom_solver_checks TIMEOUT 300)
+# Continuation on a J with a border: counts proved in J against the oracle's census over
+# the same J, and boxes whose roots cross the border not proved.
+if(TARGET thom_driver)
+  thom_add_gtest(test_solver_bordered_j SOURCES test_bordered_j.cpp LIBS thom_solver_checks thom_driver thom_io_test_support)
+  target_include_directories(test_solver_bordered_j PRIVATE ${PROJECT_SOURCE_DIR}/tests/driver)
+endif()

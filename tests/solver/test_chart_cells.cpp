@@ -34,12 +34,6 @@
 namespace thom_test {
 namespace {
 
-std::string exact(double v) {  // every digit of a double (the oracle parses it exactly)
-  char buf[80];
-  std::snprintf(buf, sizeof buf, "%.60g", v);
-  return buf;
-}
-
 reference::Design design(double d3, double d4, double r2 = 0.5) {
   reference::Design d;
   d.d2 = "1", d.r2 = exact(r2), d.r3 = "0", d.d3 = exact(d3), d.d4 = exact(d4);

@@ -25,12 +25,6 @@ struct Cell {
 // Printed by GoogleTest (test logs, test lists): the name, not the struct's bytes.
 void PrintTo(const Cell& c, std::ostream* os) { *os << c.name; }
 
-std::string exact(double v) {  // every digit of a double (the oracle parses it exactly)
-  char buf[80];
-  std::snprintf(buf, sizeof buf, "%.60g", v);
-  return buf;
-}
-
 thom::Parameters parameters_of(const Cell& c) {
   thom::Parameters p;
   p.d2 = decimal(c.d2);

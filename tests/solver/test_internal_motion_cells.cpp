@@ -34,12 +34,6 @@ reference::Design design(const std::string& d3, const std::string& d4) {
   return d;
 }
 
-std::string exact(double v) {  // every digit of a double (the oracle parses it exactly)
-  char buf[80];
-  std::snprintf(buf, sizeof buf, "%.60g", v);
-  return buf;
-}
-
 struct Cell {
   std::string name, d3_lo, d3_hi, d4_lo, d4_hi;
 };

@@ -91,4 +91,30 @@ std::string describe(const thom::Box<2>& b) {
   return buf;
 }
 
+std::string exact(double v) {
+  char buf[80];
+  std::snprintf(buf, sizeof buf, "%.60g", v);
+  return buf;
+}
+
+std::string* tolerance_field(reference::Design& d, int i) {
+  std::string* f[4] = {&d.d2, &d.d3, &d.d4, &d.r2};
+  return f[i];
+}
+
+std::string shifted(const std::string& v, int sign) {
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "%.6g", std::stod(v) + sign * 0.005);
+  return buf;
+}
+
+thom::Parameters tolerance_box(const reference::Design& nominal) {
+  thom::Parameters p = parameters_of(nominal);
+  reference::Design d = nominal;
+  thom::Interval* q[4] = {&p.d2, &p.d3, &p.d4, &p.r2};
+  for (int i = 0; i < 4; ++i)
+    *q[i] = decimal_hull(shifted(*tolerance_field(d, i), -1), shifted(*tolerance_field(d, i), +1));
+  return p;
+}
+
 }  // namespace thom_test

@@ -42,4 +42,14 @@ thom::CaseReport run_case(const thom::Parameters& p, const thom::SearchSettings&
 
 std::string describe(const thom::Box<2>& b);
 
+/// Every digit of a double, as a decimal (the oracle parses it exactly).
+std::string exact(double v);
+
+/// Tolerance boxes: d2, d3, d4, r2 (i = 0..3) of a design, and v ± 0.005 as a decimal (so
+/// the corners are exactly the decimals thom encloses).
+std::string* tolerance_field(reference::Design& d, int i);
+std::string shifted(const std::string& v, int sign);
+/// The design with d2, d3, d4 and r2 each ± 0.005.
+thom::Parameters tolerance_box(const reference::Design& nominal);
+
 }  // namespace thom_test
