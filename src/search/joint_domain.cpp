@@ -29,7 +29,8 @@ bool covers_circle(const Interval& theta) {
 }
 
 JointDomain::JointDomain(const Interval& theta2, const Interval& theta3, std::vector<Interval> bands)
-    : theta2_(theta2), theta3_(theta3), bands_(std::move(bands)) {
+    : theta2_(theta2), theta3_(theta3), bands_(std::move(bands)),
+      border_{!covers_circle(theta2), !covers_circle(theta3)} {
   std::sort(bands_.begin(), bands_.end(),
             [](const Interval& a, const Interval& b) { return lo(a) < lo(b); });
 }
@@ -53,8 +54,8 @@ Where JointDomain::locate_band(const Box<2>& b) const {
 
 bool JointDomain::meets_border(const Box<2>& b) const {
   for (int i = 0; i < 2; ++i) {
+    if (!border_[i]) continue;
     const Interval& t = theta(i);
-    if (covers_circle(t)) continue;
     // b(i) may hold an end of θi modulo 2π (an end as a point interval: any lift).
     if (locate_mod_2pi(b(i), Interval(lo(t))) != Where::Outside) return true;
     if (locate_mod_2pi(b(i), Interval(hi(t))) != Where::Outside) return true;

@@ -37,6 +37,7 @@ class JointDomain {
  private:
   Interval theta2_, theta3_;
   std::vector<Interval> bands_;
+  bool border_[2];  // θ2, θ3 do not cover the circle (decided once: every continuation box asks)
 };
 
 /// Where the points of x lie relative to the set a + 2πZ.
