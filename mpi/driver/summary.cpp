@@ -1,5 +1,6 @@
 #include "mpi/driver/summary.hpp"
 
+#include <algorithm>
 #include <cstdio>
 #include <map>
 #include <string>
@@ -65,6 +66,13 @@ void print_case(std::ostream& out, const RunRecord& run, const CellState& c) {
     out << "undecided: " << moving << " box(es) narrower than their root's motion over the parameter box (no box that\n"
            "  small holds it for every robot); continuation, which proves counts for the whole box instead,\n"
            "  needs the cusps searched ([search] cusps = yes)\n";
+  const auto bifurcates = [](const auto& boxes) {
+    return std::any_of(boxes.begin(), boxes.end(), [](const auto& u) { return u.why == Undecided::Bifurcation; });
+  };
+  if (bifurcates(r.cusp_undecided) || bifurcates(r.node_undecided) || bifurcates(r.pair_undecided))
+    out << "undecided: for some robot of the box a root may be singular or on the border of J, so the count may\n"
+           "  change inside it; the continuation stopped at its first such box (its box counts are not kept);\n"
+           "  a sweep of the box ([sweep], refine_depth) finds where\n";
   print_collision(out, c);
   (void)run;
 }

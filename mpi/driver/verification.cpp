@@ -109,6 +109,7 @@ SearchSettings cell_settings(const JobConfig& config, CellRole role, int depth, 
   const bool sweep_cell = role == CellRole::Sweep && config.sweep.active();
   s.give_up_unproved = sweep_cell && config.sweep.give_up;
   s.give_up_after_boxes = sweep_cell ? config.sweep.cell_budget : 0;
+  s.give_up_continuation = role == CellRole::Sweep && !config.sweep.active();
   s.band_width = config.search.band();
   if (role != CellRole::Sweep) s.cusp_precision = std::min(config.search.cusp_precision, kVerifyCuspPrecision);
   if (sweep_cell && depth >= config.sweep.refine_depth && config.sweep.leaf_precision > 0.0)

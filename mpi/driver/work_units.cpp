@@ -71,22 +71,27 @@ std::vector<std::vector<FlatBox>> cut_into_pieces(std::vector<FlatBox> rest) {
 // ---- one item
 
 ItemRun::ItemRun(const CaseAnalysis& analysis, const WorkItem& item, std::uint64_t budget)
-    : runner_(analysis, item), budget_(budget), give_up_(analysis.settings().give_up_unproved) {}
+    : runner_(analysis, item),
+      budget_(budget),
+      give_up_(analysis.settings().give_up_unproved),
+      cut_at_undecided_(analysis.settings().give_up_continuation && is_continuation(item.kind)) {}
 
 bool ItemRun::step(std::size_t slice) {
-  if (stop_ || gave_up_) return true;
+  if (stop_ || gave_up_ || cut_) return true;
   if (budget_ > 0) slice = static_cast<std::size_t>(std::min<std::uint64_t>(slice, budget_ - std::min(budget_, boxes_)));
   if (slice == 0) return true;  // over budget
   const std::uint64_t before = runner_.stats().boxes;
   const bool done = runner_.step(slice);
   boxes_ += runner_.stats().boxes - before;
-  gave_up_ = give_up_ && runner_.undecided_found();
-  return done || gave_up_ || over_budget();
+  const bool undecided = runner_.undecided_found();
+  gave_up_ = give_up_ && undecided;
+  cut_ = cut_at_undecided_ && undecided;
+  return done || gave_up_ || cut_ || over_budget();
 }
 
 ItemOutcome ItemRun::outcome() {
   ItemOutcome o;
-  if (!gave_up_) o.rest = runner_.pending_boxes();
+  if (!gave_up_ && !cut_) o.rest = runner_.pending_boxes();
   o.result = runner_.take_result();
   return o;
 }

@@ -75,7 +75,7 @@ class ItemRun {
   /// One slice of at most `slice` boxes; true when the item is done or has used its budget.
   bool step(std::size_t slice = kSlice);
   bool over_budget() const {
-    return !gave_up_ && (stop_ || (budget_ > 0 && boxes_ >= budget_)) && runner_.pending() > 0;
+    return !gave_up_ && !cut_ && (stop_ || (budget_ > 0 && boxes_ >= budget_)) && runner_.pending() > 0;
   }
   /// It stopped at an undecided box of a cell that gives up at its first (the boxes it
   /// had not searched are dropped: the cell is not proved whatever they hold).
@@ -96,6 +96,10 @@ class ItemRun {
   bool stop_ = false;
   const bool give_up_;
   bool gave_up_ = false;
+  // A continuation item of a single box stops at its first undecided box, alone
+  // (SearchSettings::give_up_continuation): its other boxes are dropped, the cell goes on.
+  const bool cut_at_undecided_;
+  bool cut_ = false;
 };
 
 /// Every item of a cell, one after the other, stopped after `budget` boxes over all of

@@ -6,10 +6,11 @@
 #include "arith/constants.hpp"
 #include "arith/sincos.hpp"
 #include "newton/interval_newton.hpp"
+#include "search/ball_domain.hpp"
 #include "search/cancel.hpp"
 #include "search/cusps_for_every_robot.hpp"
-#include "search/ball_domain.hpp"
 #include "search/line_roots.hpp"
+#include "search/node_continuation.hpp"
 #include "systems/pair_system.hpp"
 
 namespace thom {
@@ -163,6 +164,18 @@ bool might_be_same_node(const NodeRecord& a, const NodeRecord& b) {
   return false;
 }
 
+// The continuation's undecided boxes (Undecided::Bifurcation: only the continuation
+// searches report it) replaced by one over `whole`, when there are any.
+template <int N>
+bool one_for_all(std::vector<UndecidedBox<N>>& boxes, const Box<N>& whole) {
+  const auto end = std::remove_if(boxes.begin(), boxes.end(),
+                                  [](const UndecidedBox<N>& u) { return u.why == Undecided::Bifurcation; });
+  if (end == boxes.end()) return false;
+  boxes.erase(end, boxes.end());
+  boxes.push_back({whole, Undecided::Bifurcation});
+  return true;
+}
+
 }  // namespace
 
 std::vector<CuspRecord> merge_cusps(std::vector<CuspRecord> raw,
@@ -215,6 +228,15 @@ CaseReport CaseCollector::resolve(const CaseAnalysis& analysis) const {
   rep.cusp_undecided = cusp_undecided;
   rep.node_undecided = node_undecided;
   rep.pair_undecided = pair_undecided;
+  if (s.give_up_continuation && analysis.by_continuation()) {
+    // Which continuation boxes were found before each item stopped depends on the cut of
+    // the work, and so do the box counts; that one was found does not: one box over the
+    // whole domain stands for them, and the counts of that search are not kept.
+    const Box<2> j = analysis.domain().box();
+    if (one_for_all(rep.cusp_undecided, j)) rep.cusp_stats = SearchStats();
+    const bool ball = one_for_all(rep.node_undecided, BallDomain::box_covering(kBallCoverage));
+    if (one_for_all(rep.pair_undecided, Box<4>(j(0), j(1), j(0), j(1))) || ball) rep.node_stats = SearchStats();
+  }
   rep.cusps = merge_cusps(cusps, rep.cusp_undecided);
   // Bands set aside around internal-motion lines were not searched (internal_motion.hpp):
   // cusps there, and node pairs with a point there, are unknown.

@@ -39,6 +39,12 @@ struct SearchSettings {
   // the first undecided box, and the cell is reported given up (nothing of it is kept:
   // which box came first depends on how the work was cut). src/DESIGN.md §Work items.
   bool give_up_unproved = false;
+  // A single parameter box (no sweep to refine it): each continuation item stops at its
+  // first undecided box, and the report holds one undecided box (reason 3, over the
+  // item's whole domain) in place of all of them, the same for any cut of the work. Where
+  // a count may change, the full list grows as (width / precision)^k and took minutes at
+  // cusp precision 1e-4; it is not what a user reads. src/DESIGN.md §Continuation.
+  bool give_up_continuation = false;
   // > 0: a sweep cell whose searches need more boxes than this is given up too (a bound
   // on the cost of a hard cell, which refinement then splits). Whether the searches of a
   // cell need more is fixed by the cell alone (the box count of a full search does not

@@ -31,6 +31,10 @@ enum class SearchKind : int {
   Collision = 6
 };
 constexpr int kLastSearchKind = 6;
+/// The kinds that prove a count over a parameter box (cusp_continuation.hpp, node_continuation.hpp).
+constexpr bool is_continuation(SearchKind k) {
+  return k == SearchKind::CuspContinuation || k == SearchKind::BallContinuation || k == SearchKind::PairContinuation;
+}
 
 /// A box of up to kFlatDims dimensions as (lo, hi) pairs (unused ones zero).
 constexpr int kFlatDims = 7;  // a continuation box of 4 variables and 3 parameters

@@ -16,9 +16,11 @@
 #include <iostream>
 #include <random>
 #include <set>
+#include <sstream>
 
 #include "census.hpp"
 #include "drive.hpp"
+#include "mpi/driver/summary.hpp"
 #include "soundness_checks.hpp"
 #include "thom_oracle.hpp"
 
@@ -175,15 +177,20 @@ JointBorders border_between(const std::pair<reference::Real, reference::Real>& c
   return {std::string("-") + kPi, kPi, "-3.1", reference::to_string(half, 20)};
 }
 
-TEST(BorderedJ, ABoxWhoseCuspCrossesTheBorderIsNotProved) {
-  const reference::Design nominal = case_e();
-  const thom::Parameters box = tolerance_box(nominal);
-  const std::vector<reference::Design> designs = designs_in(nominal, box, 0);
-  const auto heights = highest_at_centre_and_corners(designs, [](const reference::Census& c) {
+std::pair<reference::Real, reference::Real> highest_cusp_at_centre_and_corners(
+    const std::vector<reference::Design>& designs) {
+  return highest_at_centre_and_corners(designs, [](const reference::Census& c) {
     std::vector<reference::Real> t3;
     for (const reference::CuspRoot& k : c.cusps) t3.push_back(k.theta[1]);
     return t3;
   });
+}
+
+TEST(BorderedJ, ABoxWhoseCuspCrossesTheBorderIsNotProved) {
+  const reference::Design nominal = case_e();
+  const thom::Parameters box = tolerance_box(nominal);
+  const std::vector<reference::Design> designs = designs_in(nominal, box, 0);
+  const auto heights = highest_cusp_at_centre_and_corners(designs);
   ASSERT_GT(heights.second - heights.first, reference::Real("1e-4")) << "the cusp does not move up";
   const JointBorders j = border_between(heights);
   ASSERT_GT(corner_counts(designs, j, false).size(), 1u) << "the cusp stays on one side of the border";
@@ -229,6 +236,54 @@ TEST(BorderedJ, ABoxWhoseNearNodeCrossesTheBorderIsNotProved) {
   for (const reference::NodeRoot& n : centre.nodes)  // near: the ball system's part
     ASSERT_LT(reference::distance(n.first, n.second), 1.0);
   expect_node_across_the_border_not_proved(swallowtail, box, 1e-3);
+}
+
+// A single box (no sweep to refine it) across which a cusp crosses the border, run as
+// thom_mpi runs it: each continuation item stops at its first undecided box, and the
+// report holds one undecided box of reason 3 over J in place of them all — the same
+// whether the work is run in order or last first with every item split
+// (SearchSettings::give_up_continuation). Listing them all at cusp precision 1e-3 took
+// 11 s and 256,000 node boxes; at 1e-4, minutes.
+TEST(BorderedJ, ASingleBoxAcrossTheBorderReportsOneUndecidedBoxWhateverTheCut) {
+  const reference::Design nominal = case_e();
+  const thom::Parameters box = tolerance_box(nominal);
+  const std::vector<reference::Design> designs = designs_in(nominal, box, 0);
+  const auto heights = highest_cusp_at_centre_and_corners(designs);
+  const JointBorders j = border_between(heights);
+  std::string text = "[manipulator]\nr3 = 0\n";
+  for (int i = 0; i < 4; ++i) {
+    reference::Design d = nominal;
+    const char* names[4] = {"d2", "d3", "d4", "r2"};
+    text += std::string(names[i]) + " = [" + shifted(*tolerance_field(d, i), -1) + ", " +
+            shifted(*tolerance_field(d, i), +1) + "]\n";
+  }
+  text += "[search]\n" + j.config() + "cusp_precision = 1e-3\n";
+  const thom::JobConfig c = thom::parse_config("across.cfg", text);
+  const thom::RunRecord in_order = thom::drive::finished(c);
+  thom::drive::How cut;
+  cut.reverse = cut.donate = true;
+  const thom::RunRecord split = thom::drive::finished(c, cut);
+  ASSERT_EQ(in_order.cells.size(), 1u);
+  const thom::CaseReport& r = in_order.cells[0].report;
+  EXPECT_FALSE(r.cusps_proved());
+  std::size_t bifurcations = 0;
+  for (const auto& u : r.cusp_undecided)
+    if (u.why == thom::Undecided::Bifurcation) {
+      ++bifurcations;
+      EXPECT_EQ(thom::lo(u.box(1)), thom::lo(c.search.theta3));
+      EXPECT_EQ(thom::hi(u.box(1)), thom::hi(c.search.theta3));
+    }
+  EXPECT_EQ(bifurcations, 1u);
+  for (const auto* boxes : {&r.node_undecided, &r.pair_undecided}) {
+    std::size_t n = 0;
+    for (const auto& u : *boxes) n += u.why == thom::Undecided::Bifurcation;
+    EXPECT_LE(n, 1u);
+  }
+  EXPECT_GT(r.cusps.size(), 0u) << "the centre's cusps are still certified";
+  thom::drive::expect_same_results(in_order, split);
+  std::ostringstream summary;
+  thom::print_summary(summary, in_order, "across.h5");
+  EXPECT_NE(summary.str().find("the continuation stopped at its first such box"), std::string::npos) << summary.str();
 }
 
 }  // namespace
