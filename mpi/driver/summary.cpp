@@ -77,8 +77,8 @@ void print_case(std::ostream& out, const RunRecord& run, const CellState& c) {
   (void)run;
 }
 
-// Leaves not proved, to the caller.
-int print_sweep(std::ostream& out, const CellState* cells, std::size_t n) {
+// The sweep's leaves: how many are proved, and the classes of the proved ones.
+void print_sweep(std::ostream& out, const CellState* cells, std::size_t n) {
   // (cusps, nodes, internal motion) of proved leaves; -1: not searched.
   std::map<std::tuple<int, int, int>, int> classes;
   int leaves = 0, proved = 0, given_up = 0;
@@ -108,7 +108,6 @@ int print_sweep(std::ostream& out, const CellState* cells, std::size_t n) {
   for (const auto& [k, count] : classes)
     out << "  " << count_of(std::get<0>(k), "cusps") << ", " << count_of(std::get<1>(k), "nodes")
         << (std::get<2>(k) ? ", internal motion" : "") << ": " << count << " cells\n";
-  return leaves - proved;
 }
 
 std::string counts_text(std::int32_t cusps, std::int32_t nodes) {
